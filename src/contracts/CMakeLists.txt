@@ -1,0 +1,1 @@
+flexb_module(NAME contracts SOURCES contracts.cpp)

@@ -1,0 +1,1 @@
+flexb_module(NAME dynamic_equations USES linear_algebra contracts)

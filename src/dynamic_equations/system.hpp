@@ -1,0 +1,39 @@
+// Module: dynamic equations — the abstract second-order system every analysis consumes.
+//
+//   M(t) Ÿ + C(t) Ẏ + K(t) Y = F(t)                                  (Eq. 3.32, 4.1)
+//
+// with the constrained DOFs already removed. Time integration (App. C) and the frozen-instant
+// stability analysis (Ch. 5) see a model only through this interface.
+#pragma once
+
+#include "linear_algebra/linear_algebra.hpp"
+
+namespace flexb::dyn {
+
+/// The system matrices at one instant. Units: M in kg (or kg·m for rotation DOFs, consistently
+/// with the DOF), C in kg/s, K in N/m; F in N.
+struct SystemMatrices {
+  la::Matrix M;  ///< mass, symmetric positive definite
+  la::Matrix C;  ///< equivalent damping C_eq = Ṁ + C2 − C2ᵀ (+ C_p)       (3.30), (4.1)
+  la::Matrix K;  ///< equivalent stiffness K_eq = K + Ċ2 − K1 − K2         (3.31)
+  la::Vector F;  ///< load vector (zero for the planar beam without loads)
+};
+
+/// A linear second-order system with time-dependent coefficients.
+class SecondOrderSystem {
+public:
+  SecondOrderSystem() = default;
+  SecondOrderSystem(const SecondOrderSystem&) = default;
+  SecondOrderSystem& operator=(const SecondOrderSystem&) = default;
+  SecondOrderSystem(SecondOrderSystem&&) = default;
+  SecondOrderSystem& operator=(SecondOrderSystem&&) = default;
+  virtual ~SecondOrderSystem() = default;
+
+  /// Number of unconstrained DOFs n ≥ 1.
+  [[nodiscard]] virtual la::Index n_dofs() const = 0;
+  /// Writes M, C, K (n×n) and F (n) at time t into out, reusing out's storage (no allocation
+  /// once out has the right size). Pre: t within the model's valid time range (InvalidArgument).
+  virtual void matrices(double t, SystemMatrices& out) const = 0;
+};
+
+}  // namespace flexb::dyn

@@ -1,0 +1,133 @@
+#include "linear_solvers/linear_solvers.hpp"
+
+#include "contracts/contracts.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <unsupported/Eigen/MatrixFunctions>
+#include <string>
+
+namespace flexb::la {
+
+std::string_view to_string(const Status status) {
+  switch (status) {
+    case Status::success:
+      return "success";
+    case Status::numerical_issue:
+      return "numerical issue";
+    case Status::no_convergence:
+      return "no convergence";
+  }
+  return "unknown";
+}
+
+namespace {
+void require_square_finite(const Matrix& a, const std::string_view where) {
+  require(a.rows() == a.cols() && a.rows() >= 1, where, "cols", static_cast<double>(a.cols()),
+          "a non-empty square matrix (rows = " + std::to_string(a.rows()) + ")");
+  require(a.allFinite(), where, "max |entry|", max_abs(a), "finite entries only");
+}
+void require_rows(const Index rows, const Index n, const std::string_view where) {
+  require(rows == n, where, "rhs.rows()", static_cast<double>(rows),
+          "as many rows as the matrix (" + std::to_string(n) + ")");
+}
+constexpr double kSingularRcond = 1e-15;  // below this, κ exceeds 1/ε: the solve has no digits
+}  // namespace
+
+struct LuSolver::Impl {
+  Eigen::PartialPivLU<Matrix> lu;
+};
+
+LuSolver::LuSolver(const Matrix& a) : impl_(std::make_unique<Impl>()) {
+  require_square_finite(a, "LuSolver");
+  impl_->lu.compute(a);
+}
+LuSolver::~LuSolver() = default;
+LuSolver::LuSolver(LuSolver&&) noexcept = default;
+LuSolver& LuSolver::operator=(LuSolver&&) noexcept = default;
+
+Status LuSolver::status() const {
+  const double rc = impl_->lu.rcond();
+  return (std::isfinite(rc) && rc >= kSingularRcond) ? Status::success : Status::numerical_issue;
+}
+Vector LuSolver::solve(const Vector& b) const {
+  require_rows(b.rows(), size(), "LuSolver::solve");
+  return impl_->lu.solve(b);
+}
+Matrix LuSolver::solve(const Matrix& b) const {
+  require_rows(b.rows(), size(), "LuSolver::solve");
+  return impl_->lu.solve(b);
+}
+double LuSolver::determinant() const { return impl_->lu.determinant(); }
+double LuSolver::rcond() const { return impl_->lu.rcond(); }
+Index LuSolver::size() const { return impl_->lu.rows(); }
+
+struct CholeskySolver::Impl {
+  Eigen::LLT<Matrix> llt;
+};
+
+CholeskySolver::CholeskySolver(const Matrix& a) : impl_(std::make_unique<Impl>()) {
+  require_square_finite(a, "CholeskySolver");
+  impl_->llt.compute(a);
+}
+CholeskySolver::~CholeskySolver() = default;
+CholeskySolver::CholeskySolver(CholeskySolver&&) noexcept = default;
+CholeskySolver& CholeskySolver::operator=(CholeskySolver&&) noexcept = default;
+
+Status CholeskySolver::status() const {
+  return impl_->llt.info() == Eigen::Success ? Status::success : Status::numerical_issue;
+}
+Vector CholeskySolver::solve(const Vector& b) const {
+  require_rows(b.rows(), impl_->llt.rows(), "CholeskySolver::solve");
+  return impl_->llt.solve(b);
+}
+Matrix CholeskySolver::solve(const Matrix& b) const {
+  require_rows(b.rows(), impl_->llt.rows(), "CholeskySolver::solve");
+  return impl_->llt.solve(b);
+}
+
+SymmetricEigenResult symmetric_generalized_eigen(const Matrix& k, const Matrix& m) {
+  require_square_finite(k, "symmetric_generalized_eigen (K)");
+  require_square_finite(m, "symmetric_generalized_eigen (M)");
+  require(m.rows() == k.rows(), "symmetric_generalized_eigen", "M.rows()",
+          static_cast<double>(m.rows()), "the size of K (" + std::to_string(k.rows()) + ")");
+  SymmetricEigenResult result;
+  const Eigen::LLT<Matrix> llt(m);
+  if (llt.info() != Eigen::Success) {
+    result.status = Status::numerical_issue;
+    return result;
+  }
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(k, m);
+  if (solver.info() != Eigen::Success) {
+    result.status = Status::no_convergence;
+    return result;
+  }
+  result.status = Status::success;
+  result.eigenvalues = solver.eigenvalues();
+  result.eigenvectors = solver.eigenvectors();
+  return result;
+}
+
+GeneralEigenResult general_eigen(const Matrix& a, const bool compute_eigenvectors) {
+  require_square_finite(a, "general_eigen");
+  GeneralEigenResult result;
+  const Eigen::EigenSolver<Matrix> solver(a, compute_eigenvectors);
+  if (solver.info() != Eigen::Success) {
+    result.status = Status::no_convergence;
+    return result;
+  }
+  result.status = Status::success;
+  result.eigenvalues = solver.eigenvalues();
+  if (compute_eigenvectors) {
+    result.eigenvectors = solver.eigenvectors();
+  }
+  return result;
+}
+
+Matrix matrix_exponential(const Matrix& a) {
+  require_square_finite(a, "matrix_exponential");
+  return a.exp();
+}
+
+}  // namespace flexb::la

@@ -1,0 +1,93 @@
+// Module: linear solvers.
+// Secret: which factorisations and eigen-solvers are used (Eigen's partial-pivot LU, LLᵀ,
+// GeneralizedSelfAdjointEigenSolver, EigenSolver, the Padé matrix exponential) and how their
+// numerical failure is detected.
+//
+// After Eigen: numerical failure is a returned Status, misuse (wrong dimensions, non-finite
+// input) is an InvalidArgument exception naming the offending value.
+#pragma once
+
+#include "linear_algebra/linear_algebra.hpp"
+
+#include <memory>
+#include <string_view>
+
+namespace flexb::la {
+
+enum class Status {
+  success,          ///< the result is valid
+  numerical_issue,  ///< singular / not positive definite (the result is not valid)
+  no_convergence,   ///< an iterative eigen-solver did not converge
+};
+
+[[nodiscard]] std::string_view to_string(Status status);
+
+/// LU factorisation with partial pivoting of a square matrix A (n ≥ 1, finite entries).
+class LuSolver {
+public:
+  explicit LuSolver(const Matrix& a);
+  ~LuSolver();
+  LuSolver(const LuSolver&) = delete;
+  LuSolver& operator=(const LuSolver&) = delete;
+  LuSolver(LuSolver&&) noexcept;
+  LuSolver& operator=(LuSolver&&) noexcept;
+
+  /// success unless A is exactly singular or its reciprocal condition estimate < 1e-15.
+  [[nodiscard]] Status status() const;
+  /// x with A x = b. Pre: b.size() == n.
+  [[nodiscard]] Vector solve(const Vector& b) const;
+  /// X with A X = B. Pre: B.rows() == n.
+  [[nodiscard]] Matrix solve(const Matrix& b) const;
+  [[nodiscard]] double determinant() const;
+  /// Estimate of 1/κ₁(A).
+  [[nodiscard]] double rcond() const;
+  [[nodiscard]] Index size() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Cholesky factorisation LLᵀ of a symmetric positive definite A.
+class CholeskySolver {
+public:
+  explicit CholeskySolver(const Matrix& a);
+  ~CholeskySolver();
+  CholeskySolver(const CholeskySolver&) = delete;
+  CholeskySolver& operator=(const CholeskySolver&) = delete;
+  CholeskySolver(CholeskySolver&&) noexcept;
+  CholeskySolver& operator=(CholeskySolver&&) noexcept;
+
+  /// numerical_issue when A is not (numerically) positive definite.
+  [[nodiscard]] Status status() const;
+  [[nodiscard]] Vector solve(const Vector& b) const;
+  [[nodiscard]] Matrix solve(const Matrix& b) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct SymmetricEigenResult {
+  Status status = Status::numerical_issue;
+  Vector eigenvalues;   ///< ascending
+  Matrix eigenvectors;  ///< columns, M-orthonormal: Φᵀ M Φ = I
+};
+
+/// K φ = λ M φ with K symmetric, M symmetric positive definite (only their lower triangles are
+/// read). status numerical_issue when M is not positive definite.
+[[nodiscard]] SymmetricEigenResult symmetric_generalized_eigen(const Matrix& k, const Matrix& m);
+
+struct GeneralEigenResult {
+  Status status = Status::numerical_issue;
+  ComplexVector eigenvalues;   ///< in the solver's order (unsorted)
+  ComplexMatrix eigenvectors;  ///< columns; empty unless requested
+};
+
+/// A v = λ v for a real square A (real Schur form, then back-substitution when vectors wanted).
+[[nodiscard]] GeneralEigenResult general_eigen(const Matrix& a, bool compute_eigenvectors);
+
+/// exp(A) for a real square A (scaling and squaring with a Padé approximant).
+[[nodiscard]] Matrix matrix_exponential(const Matrix& a);
+
+}  // namespace flexb::la

@@ -1,0 +1,55 @@
+#include "verification_catalogue/check.hpp"
+
+#include "contracts/contracts.hpp"
+
+#include <cmath>
+#include <utility>
+
+namespace flexb::verify {
+
+Check compare(std::string id, std::string requirement, std::string source, std::string quantity,
+              const double published, const double computed, const double tolerance,
+              std::string tolerance_reason) {
+  require_non_negative("verify::compare", "tolerance", tolerance);
+  Check c{std::move(id),     std::move(requirement), std::move(source),
+          std::move(quantity), published,            computed,
+          tolerance,         std::move(tolerance_reason), Verdict::fail, {}};
+  c.verdict = (std::isfinite(computed) && std::abs(computed - published) <= tolerance)
+                  ? Verdict::pass
+                  : Verdict::fail;
+  return c;
+}
+
+Check compare_known(std::string id, std::string requirement, std::string source,
+                    std::string quantity, const double published, const double computed,
+                    const double tolerance, std::string tolerance_reason, std::string evidence) {
+  Check c = compare(std::move(id), std::move(requirement), std::move(source), std::move(quantity),
+                    published, computed, tolerance, std::move(tolerance_reason));
+  if (c.verdict == Verdict::fail && std::isfinite(computed)) {
+    c.verdict = Verdict::known_disagreement;
+  }
+  c.evidence = std::move(evidence);
+  return c;
+}
+
+const char* to_string(const Verdict verdict) {
+  switch (verdict) {
+    case Verdict::pass:
+      return "pass";
+    case Verdict::fail:
+      return "FAIL";
+    case Verdict::known_disagreement:
+      return "known disagreement";
+  }
+  return "?";
+}
+
+std::vector<Check> all_checks() {
+  std::vector<Check> all = chapter3_checks();
+  for (auto&& part : {chapter4_checks(), chapter5_checks()}) {
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  return all;
+}
+
+}  // namespace flexb::verify

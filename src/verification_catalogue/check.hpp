@@ -1,0 +1,57 @@
+// Module: verification catalogue (software-decision module beyond the thesis's thirteen; see
+// module-guide/MG.md). Secret: which published values of the thesis are compared, with which
+// tolerance and why, and which disagreements with the text are known and explained.
+//
+// The published numbers of the thesis live here and in the tests only ("derive, don't
+// transcribe"). `flexb verify` prints these checks; verification/ asserts them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace flexb::verify {
+
+enum class Verdict {
+  pass,                ///< |computed − published| ≤ tolerance
+  fail,                ///< outside the tolerance, no explanation
+  known_disagreement,  ///< outside the tolerance, with evidence why the text is wrong
+};
+
+struct Check {
+  std::string id;           ///< unique, e.g. "T5.1/n10/U1"
+  std::string requirement;  ///< the SRS requirement it verifies, e.g. "R-STAB-4"
+  std::string source;       ///< where in the thesis, e.g. "Table 5.1, 10 elements"
+  std::string quantity;     ///< what is compared, e.g. "U1"
+  double published = 0.0;
+  double computed = 0.0;
+  double tolerance = 0.0;         ///< absolute
+  std::string tolerance_reason;   ///< e.g. "one unit of the last printed digit"
+  Verdict verdict = Verdict::fail;
+  std::string evidence;           ///< for known_disagreement: why; otherwise may be empty
+};
+
+/// A check whose verdict follows from |computed − published| ≤ tolerance.
+/// Pre: tolerance ≥ 0 and finite (InvalidArgument otherwise).
+[[nodiscard]] Check compare(std::string id, std::string requirement, std::string source,
+                            std::string quantity, double published, double computed,
+                            double tolerance, std::string tolerance_reason);
+
+/// As compare(), but a value outside the tolerance is a known disagreement with the evidence
+/// given (it still passes when inside the tolerance).
+[[nodiscard]] Check compare_known(std::string id, std::string requirement, std::string source,
+                                  std::string quantity, double published, double computed,
+                                  double tolerance, std::string tolerance_reason,
+                                  std::string evidence);
+
+[[nodiscard]] const char* to_string(Verdict verdict);
+
+// The catalogue, one function per chapter; each file chapterN.cpp is written by the owner of
+// that analysis. A chapter whose analysis is not yet built returns an empty list.
+[[nodiscard]] std::vector<Check> chapter3_checks();  ///< element, frequencies (Ch. 3, Sec. 4.2)
+[[nodiscard]] std::vector<Check> chapter4_checks();  ///< time integration runs (Ch. 4, App. C)
+[[nodiscard]] std::vector<Check> chapter5_checks();  ///< stability tables (Ch. 5, App. F, G)
+
+/// All chapters in order.
+[[nodiscard]] std::vector<Check> all_checks();
+
+}  // namespace flexb::verify

@@ -1,0 +1,1 @@
+flexb_test(NAME test_contracts SOURCES test_contracts.cpp USES contracts)

@@ -1,0 +1,1 @@
+flexb_test(NAME test_linear_algebra SOURCES test_linear_algebra.cpp USES linear_algebra)

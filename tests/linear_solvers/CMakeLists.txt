@@ -1,0 +1,1 @@
+flexb_test(NAME test_linear_solvers SOURCES test_linear_solvers.cpp USES linear_solvers)

@@ -1,0 +1,1 @@
+flexb_test(NAME test_verification_catalogue SOURCES test_check.cpp USES verification_catalogue)
