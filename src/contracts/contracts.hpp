@@ -69,4 +69,6 @@ inline void require_finite(const std::string_view where, const std::string_view 
 }  // namespace flexb
 
 /// Assertion for programming errors inside a module (compiled out with NDEBUG).
+// A macro, not a function, so that the condition is not even evaluated under NDEBUG (as assert).
+// NOLINTNEXTLINE(cppcoreguidelines-macro-usage)
 #define FLEXB_ASSERT(condition) assert(condition)

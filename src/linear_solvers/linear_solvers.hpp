@@ -29,8 +29,8 @@ public:
   ~LuSolver();
   LuSolver(const LuSolver&) = delete;
   LuSolver& operator=(const LuSolver&) = delete;
-  LuSolver(LuSolver&&) noexcept;
-  LuSolver& operator=(LuSolver&&) noexcept;
+  LuSolver(LuSolver&& other) noexcept;
+  LuSolver& operator=(LuSolver&& other) noexcept;
 
   /// success unless A is exactly singular or its reciprocal condition estimate < 1e-15.
   [[nodiscard]] Status status() const;
@@ -55,8 +55,8 @@ public:
   ~CholeskySolver();
   CholeskySolver(const CholeskySolver&) = delete;
   CholeskySolver& operator=(const CholeskySolver&) = delete;
-  CholeskySolver(CholeskySolver&&) noexcept;
-  CholeskySolver& operator=(CholeskySolver&&) noexcept;
+  CholeskySolver(CholeskySolver&& other) noexcept;
+  CholeskySolver& operator=(CholeskySolver&& other) noexcept;
 
   /// numerical_issue when A is not (numerically) positive definite.
   [[nodiscard]] Status status() const;
