@@ -1,0 +1,295 @@
+// Driver test of the document and gate checkers (tools/check-uses, tools/trace,
+// tools/check-eigen-hidden) and of the CI gate definitions.
+//
+// Test plan: each checker is run on small repositories the test writes into the build tree — one
+// that satisfies the rule and one per way the rule can be broken (a cycle, a USES list that
+// differs from the guide, a module folder the guide does not list, an implemented row without
+// code, a test naming no or an unknown requirement, an implemented requirement without a test,
+// Eigen included outside linear algebra) — and each must fail with a message naming the
+// offender. The real repository must pass check-uses. The CI gates (coverage ≥ 90 %, sanitizers,
+// clang-tidy with zero findings, warnings as errors) and the Debian-packages-only rule are pinned
+// by reading the files that define them, so that weakening a gate fails this test.
+#include "flexb_test_support.hpp"
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource{FLEXB_SOURCE_DIR};
+const fs::path kFixtures = fs::path{FLEXB_BINARY_DIR} / "document-fixtures";
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+}
+
+struct ToolRun {
+  int status = -1;
+  std::string output;
+};
+
+/// Runs a Python script of tools/ with its arguments; stdout and stderr are captured together.
+ToolRun run_python(const fs::path& script, const fs::path& argument, const std::string& log_name) {
+  const fs::path log = kFixtures / (log_name + ".log");
+  fs::create_directories(kFixtures);
+  const std::string command = std::string("\"") + FLEXB_PYTHON + "\" \"" + script.string() +
+                              "\" \"" + argument.string() + "\" > \"" + log.string() + "\" 2>&1";
+  const int raw = std::system(command.c_str());  // NOLINT(cert-env33-c): the tool under test
+  ToolRun r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.output = read(log);
+  return r;
+}
+
+/// A fresh fixture repository under the build tree.
+fs::path fresh(const std::string& name) {
+  const fs::path root = kFixtures / name;
+  fs::remove_all(root);
+  fs::create_directories(root);
+  return root;
+}
+
+/// A module guide whose uses table has the given rows ("| `a` | A | — | implemented |").
+void write_guide(const fs::path& root, const std::vector<std::string>& rows) {
+  std::string text = "# Module guide\n\n| Folder | Module | Uses | Status | Planned uses |\n"
+                     "|---|---|---|---|---|\n";
+  for (const auto& row : rows) {
+    text += row + "\n";
+  }
+  write(root / "module-guide" / "MG.md", text + "\nAfter the table.\n");
+}
+
+void write_module(const fs::path& root, const std::string& folder, const std::string& uses) {
+  write(root / "src" / folder / "CMakeLists.txt",
+        "# module " + folder + "\nflexb_module(NAME " + folder + " SOURCES " + folder +
+            ".cpp\n             USES " + uses + "  # the uses-relation\n             EXTERNAL X::x)\n");
+}
+
+ToolRun check_uses(const fs::path& root) {
+  return run_python(kSource / "tools" / "check-uses", root, "uses-" + root.filename().string());
+}
+
+bool contains(const std::string& text, const std::string& fragment) {
+  return text.find(fragment) != std::string::npos;
+}
+
+}  // namespace
+
+// @req NFR-TRACE-2
+TEST(UsesRelation, RepositoryGuideAgreesWithBuild) {
+  const ToolRun r = check_uses(kSource);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "level 0: contracts")) << r.output;
+}
+
+// @req NFR-TRACE-2
+TEST(UsesRelation, ConsistentHierarchyPasses) {
+  const fs::path root = fresh("uses-good");
+  write_guide(root, {"| `a` | A | — | implemented | — |",
+                     "| `b` | B | `a` | implemented | `c` |",
+                     "| `c` | C (planned, no folder yet) | `a` | planned (issue 9) | — |",
+                     "| `flexb` | main program | `a`, `b` | implemented | — |"});
+  write(root / "src" / "a" / "CMakeLists.txt", "flexb_module(NAME a SOURCES a.cpp)\n");
+  write_module(root, "b", "a");
+  // The main program links its modules with target_link_libraries, not flexb_module.
+  write(root / "src" / "flexb" / "CMakeLists.txt",
+        "add_executable(flexb main.cpp)\n"
+        "target_link_libraries(flexb PRIVATE flexb_a\n  flexb_b flexb_warnings)\n");
+  const ToolRun r = check_uses(root);
+  EXPECT_EQ(r.status, 0) << r.output;
+  // b's planned use of c counts: c is level 1, b level 2, the main program level 3.
+  EXPECT_TRUE(contains(r.output, "level 2: b\n")) << r.output;
+  EXPECT_TRUE(contains(r.output, "level 3: flexb\n")) << r.output;
+  EXPECT_TRUE(contains(r.output, "c (planned)")) << r.output;
+}
+
+// @req NFR-TRACE-2
+TEST(UsesRelation, CycleFails) {
+  const fs::path root = fresh("uses-cycle");
+  write_guide(root, {"| `a` | A | `b` | implemented | — |", "| `b` | B | `a` | implemented | — |"});
+  write_module(root, "a", "b");
+  write_module(root, "b", "a");
+  const ToolRun r = check_uses(root);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "cycle: a → b → a")) << r.output;
+}
+
+// @req NFR-TRACE-2
+TEST(UsesRelation, PlannedUsesThatCloseACycleFail) {
+  const fs::path root = fresh("uses-planned-cycle");
+  write_guide(root, {"| `a` | A | — | implemented | `b` |", "| `b` | B | `a` | implemented | — |"});
+  write(root / "src" / "a" / "CMakeLists.txt", "flexb_module(NAME a SOURCES a.cpp)\n");
+  write_module(root, "b", "a");
+  const ToolRun r = check_uses(root);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "cycle")) << r.output;
+}
+
+// @req NFR-TRACE-2
+TEST(UsesRelation, UsesListDifferentFromGuideFails) {
+  const fs::path root = fresh("uses-mismatch");
+  write_guide(root, {"| `a` | A | — | implemented | — |", "| `b` | B | — | implemented | — |",
+                     "| `c` | C | `a`, `b` | implemented | — |"});
+  write(root / "src" / "a" / "CMakeLists.txt", "flexb_module(NAME a SOURCES a.cpp)\n");
+  write(root / "src" / "b" / "CMakeLists.txt", "flexb_module(NAME b SOURCES b.cpp)\n");
+  write_module(root, "c", "a");  // the guide says c also uses b
+  write_module(root, "d", "a");  // a folder the guide does not list
+  const ToolRun r = check_uses(root);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "says c uses b but src/c/CMakeLists.txt does not")) << r.output;
+  EXPECT_TRUE(contains(r.output, "has no row for d")) << r.output;
+}
+
+// @req NFR-TRACE-2
+TEST(UsesRelation, ImplementedRowWithoutCodeAndWrongNameFail) {
+  const fs::path root = fresh("uses-missing");
+  write_guide(root, {"| `a` | A | — | implemented | — |", "| `e` | E | `a` | implemented | — |",
+                     "| `f` | F | `a`, `zz` | planned | — |"});
+  write(root / "src" / "a" / "CMakeLists.txt", "flexb_module(NAME alpha SOURCES a.cpp)\n");
+  const ToolRun r = check_uses(root);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "e is not marked planned")) << r.output;
+  EXPECT_TRUE(contains(r.output, "f uses zz, which has no row")) << r.output;
+  EXPECT_TRUE(contains(r.output, "NAME is 'alpha'")) << r.output;
+}
+
+// @req NFR-TRACE-1
+TEST(Traceability, TraceToolFailsOnEachBrokenRule) {
+  const fs::path root = fresh("trace");
+  fs::create_directories(root / "tools");
+  fs::copy_file(kSource / "tools" / "trace", root / "tools" / "trace");
+  const std::string reqs =
+      "# Area\n\n### R-X-1 — implemented and tested\n**Status:** implemented\n- Statement: s\n\n"
+      "### R-X-2 — planned\n**Status:** planned\n- Statement: s\n";
+  write(root / "requirements" / "functional" / "x.md", reqs);
+  const std::string good = "// plan\n\n// @req R-X-1\nTEST(Suite, Good) {}\n";
+  write(root / "tests" / "x" / "test_x.cpp", good);
+  const fs::path trace = root / "tools" / "trace";
+  const fs::path out = root / "matrix.md";
+  ToolRun r = run_python(trace, "--out=" + out.string(), "trace-good");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(read(out), "| R-X-2 | planned |")) << read(out);
+
+  write(root / "tests" / "x" / "test_x.cpp", good + "\nTEST(Suite, NamesNone) {}\n");
+  r = run_python(trace, "--out=" + out.string(), "trace-none");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "Suite.NamesNone")) << r.output;
+
+  write(root / "tests" / "x" / "test_x.cpp", good + "\n// @req R-X-9\nTEST(Suite, Unknown) {}\n");
+  r = run_python(trace, "--out=" + out.string(), "trace-unknown");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "unknown requirement R-X-9")) << r.output;
+
+  write(root / "tests" / "x" / "test_x.cpp", "// @req R-X-2\nTEST(Suite, OnlyPlanned) {}\n");
+  r = run_python(trace, "--out=" + out.string(), "trace-untested");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "R-X-1")) << r.output;
+  EXPECT_TRUE(contains(r.output, "has no test")) << r.output;
+}
+
+// @req NFR-TRACE-3
+TEST(EigenHidden, IncludeOutsideLinearAlgebraFails) {
+  const fs::path root = fresh("eigen");
+  write(root / "src" / "linear_algebra" / "la.hpp", "#include <Eigen/Core>\n");
+  write(root / "src" / "element_matrices" / "e.hpp", "#include \"linear_algebra/la.hpp\"\n");
+  const fs::path tool = kSource / "tools" / "check-eigen-hidden";
+  ToolRun r = run_python(tool, root, "eigen-good");
+  EXPECT_EQ(r.status, 0) << r.output;
+  write(root / "src" / "element_matrices" / "e.cpp", "#include <Eigen/Dense>\n");
+  r = run_python(tool, root, "eigen-bad");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "src/element_matrices/e.cpp:1")) << r.output;
+}
+
+// @req NFR-CI-1
+TEST(CiGates, GateDefinitionsAreNotWeakened) {
+  const std::string check = read(kSource / "tools" / "check");
+  EXPECT_TRUE(contains(check, "set -euo pipefail"));
+  // Coverage gate: gcovr fails under a line coverage that must stay >= 90 %.
+  const std::regex coverage(R"(--fail-under-line\s+([0-9.]+))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(check, m, coverage)) << "tools/check has no --fail-under-line";
+  EXPECT_GE(std::stod(m[1].str()), 90.0);
+  EXPECT_TRUE(contains(check, "--filter 'src/'"));
+  EXPECT_TRUE(contains(check, "ctest --preset coverage"));
+  // Sanitizers: the whole suite again under the asan preset, which enables ASan and UBSan.
+  EXPECT_TRUE(contains(check, "ctest --preset asan"));
+  const std::string presets = read(kSource / "CMakePresets.json");
+  EXPECT_TRUE(contains(presets, "-fsanitize=address,undefined"));
+  EXPECT_TRUE(contains(presets, "-fno-sanitize-recover=all"));
+  // clang-tidy: every finding fails the run.
+  EXPECT_TRUE(contains(check, "run-clang-tidy"));
+  EXPECT_TRUE(contains(check, "grep -E '(warning|error):' build/clang-tidy.log"));
+  EXPECT_TRUE(contains(read(kSource / ".clang-tidy"), "WarningsAsErrors: '*'"));
+  // Warnings are errors on the project's own code.
+  EXPECT_TRUE(contains(read(kSource / "cmake" / "flexb.cmake"), "-Werror"));
+  // CI runs exactly tools/check; the document gates are CTests.
+  EXPECT_TRUE(contains(read(kSource / ".ci" / "run"), "bash tools/check"));
+  const std::string top = read(kSource / "CMakeLists.txt");
+  EXPECT_TRUE(contains(top, "add_test(NAME traceability"));
+  EXPECT_TRUE(contains(top, "add_test(NAME eigen_hidden"));
+  EXPECT_TRUE(contains(read(kSource / "tests" / "documents" / "CMakeLists.txt"),
+                       "add_test(NAME uses_relation"));
+}
+
+// @req NFR-PORT-1
+TEST(Portability, DependenciesAreDebianPackagesOnly) {
+  // Every find_package must name a dependency that tools/setup installs from Debian.
+  const std::map<std::string, std::string> debian = {
+      {"Eigen3", "libeigen3-dev"},     {"tomlplusplus", "libtomlplusplus-dev"},
+      {"CLI11", "libcli11-dev"},       {"Boost", "libboost-dev"},
+      {"Python3", "python3"},          {"GTest", "libgtest-dev"},
+      {"benchmark", "libbenchmark-dev"}, {"Threads", "build-essential"}};
+  const std::string setup = read(kSource / "tools" / "setup");
+  EXPECT_TRUE(contains(setup, "apt-get install"));
+  for (const char* fetch : {"pip install", "pip3 install", "curl ", "wget ", "git clone"}) {
+    EXPECT_FALSE(contains(setup, fetch)) << "tools/setup downloads outside apt: " << fetch;
+  }
+  const std::regex find_package(R"(find_package\(\s*(\w+))");
+  std::set<std::string> found;
+  for (auto it = fs::recursive_directory_iterator(kSource); it != fs::recursive_directory_iterator();
+       ++it) {
+    const std::string name = it->path().filename().string();
+    if (it->is_directory() && (name.starts_with(".") || name.starts_with("build"))) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (name != "CMakeLists.txt" && it->path().extension() != ".cmake") {
+      continue;
+    }
+    const std::string text = read(it->path());
+    for (const char* fetch : {"FetchContent", "ExternalProject", "file(DOWNLOAD"}) {
+      EXPECT_FALSE(contains(text, fetch)) << it->path() << " downloads: " << fetch;
+    }
+    for (auto m = std::sregex_iterator(text.begin(), text.end(), find_package);
+         m != std::sregex_iterator(); ++m) {
+      found.insert((*m)[1].str());
+    }
+  }
+  EXPECT_TRUE(found.contains("Eigen3")) << "the scan found no find_package at all";
+  for (const auto& dep : found) {
+    const auto known = debian.find(dep);
+    ASSERT_NE(known, debian.end()) << "find_package(" << dep << ") has no known Debian package";
+    EXPECT_TRUE(contains(setup, known->second))
+        << "find_package(" << dep << ") needs " << known->second << ", not in tools/setup";
+  }
+}
