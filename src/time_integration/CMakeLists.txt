@@ -1,0 +1,2 @@
+flexb_module(NAME time_integration SOURCES time_integration.cpp
+             USES dynamic_equations linear_solvers linear_algebra contracts)

@@ -1,0 +1,147 @@
+// Module: time integration (behaviour-hiding module of its own; see module-guide/MG.md).
+// Secret: the integration method and the step-size control — how the state (Y, Ẏ, Ÿ) of a
+// second-order system M(t) Ÿ + C(t) Ẏ + K(t) Y = F(t) is advanced from t to t + Δt and how Δt
+// is chosen. Dynamic equations only forms the matrices at a given t (dyn::SecondOrderSystem);
+// this module decides when to ask for them.
+//
+// Methods
+//  - Newmark, N. M. (1959). A method of computation for structural dynamics. J. Eng. Mech. Div.
+//    ASCE 85(EM3), 67–94. Parameters (α, δ) as the thesis names them (App. C, Eqs. 34–45): α is
+//    Newmark's β (displacement weight), δ is Newmark's γ (velocity weight). Default α = 1/4,
+//    δ = 1/2 (average acceleration: unconditionally stable, second order, no numerical damping).
+//    Equilibrium at t + Δt with the matrices formed at t + Δt (App. C, Eq. 43–45).
+//  - Generalised-α: Chung, J. & Hulbert, G. M. (1993). A time integration algorithm for
+//    structural dynamics with improved numerical dissipation: the generalized-α method.
+//    J. Appl. Mech. 60, 371–375. From the spectral radius at infinity ρ∞ ∈ [0, 1]:
+//    α_m = (2ρ∞ − 1)/(ρ∞ + 1), α_f = ρ∞/(ρ∞ + 1), γ = 1/2 − α_m + α_f, β = (1 − α_m + α_f)²/4.
+//    Equilibrium at t_{n+1−α_f}; all matrices and F are formed at t_{n+1−α_f}, where
+//    (1−α_m) Ÿ_{n+1} + α_m Ÿ_n approximates Ÿ to second order (Chung & Hulbert, Sec. 3).
+//
+// Step controls
+//  - constant: Δt fixed (the last step is shortened to land on t_end).
+//  - jerk: the thesis's adaptive rule (App. C II, Eqs. 46–50): J = (Ÿ_n − Ÿ_{n−1})/Δt_n,
+//    Ĵ_n = max_i |J_i|, J_n = Ĵ_n Δt_n³, Δt_{n+1} = Δt_n (J_cr/J_n)^{1/3}; the factor is limited
+//    to [1/4, 4]; no increase right after a decrease and vice versa (the step is then kept).
+//  - error: local-error control with step rejection. Local displacement error estimate of
+//    Zienkiewicz, O. C. & Xie, Y. M. (1991). A simple error estimator and adaptive time stepping
+//    procedure for dynamic analysis. Earthquake Eng. Struct. Dyn. 20, 871–887:
+//    e_{n+1} = (β − 1/6) Δt² (Ÿ_{n+1} − Ÿ_n), used with the method's own β. A step is accepted
+//    when ‖e‖∞ ≤ tol · S, S = the largest ‖Y‖∞ seen so far; the next step is
+//    Δt · clamp(0.9 (tol S/‖e‖∞)^{1/3}, 0.2, 2) (no increase right after a rejection).
+// Every run, whatever its control, accumulates the same estimate, so every summary reports an
+// estimated error.
+#pragma once
+
+#include "dynamic_equations/system.hpp"
+#include "linear_algebra/linear_algebra.hpp"
+
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace flexb::integ {
+
+enum class Method {
+  newmark,            ///< Newmark (α, δ), App. C
+  generalized_alpha,  ///< Chung & Hulbert (1993), from ρ∞
+};
+
+enum class StepControl {
+  constant,  ///< fixed Δt
+  jerk,      ///< App. C II, Eqs. 46–50 (J_cr)
+  error,     ///< Zienkiewicz–Xie local error estimate, user tolerance, step rejection
+};
+
+enum class Status {
+  completed,       ///< reached t_end (growth of the solution is physics, not a failure)
+  non_finite,      ///< a NaN or ±inf appeared in the state; stopped at the last finite state
+  step_collapse,   ///< the adaptive step fell below the floor Δt_floor
+  singular_system, ///< M at t_0 or the effective matrix K̂ was numerically singular
+};
+
+[[nodiscard]] std::string_view to_string(Method method);
+[[nodiscard]] std::string_view to_string(StepControl control);
+[[nodiscard]] std::string_view to_string(Status status);
+
+/// Options of one run. Times in s.
+struct Options {
+  Method method = Method::newmark;
+  double newmark_alpha = 0.25;  ///< α of Eq. (35) (Newmark's β), 0 < α ≤ 1/2
+  double newmark_delta = 0.5;   ///< δ of Eq. (34) (Newmark's γ), 1/2 ≤ δ ≤ 1
+  double rho_infinity = 0.8;    ///< ρ∞ of generalised-α, 0 ≤ ρ∞ ≤ 1
+
+  StepControl control = StepControl::constant;
+  double t_start = 0.0;
+  double t_end = 1.0;          ///< > t_start
+  double dt = 1e-3;            ///< fixed (constant) or initial (adaptive) step, > 0
+  double jerk_critical = 1e-5; ///< J_cr of Eq. (48), > 0 (jerk control)
+  double max_factor = 4.0;     ///< largest change of Δt per step, ≥ 1 (App. C II: 4)
+  bool no_reversal = true;     ///< App. C II: no increase right after a decrease and vice versa
+  double tolerance = 1e-4;     ///< relative local-error tolerance (error control), > 0
+  double dt_floor = 0.0;       ///< step collapse below this; 0 → 1e-12 (t_end − t_start)
+  double dt_max = 0.0;         ///< largest step allowed; 0 → t_end − t_start
+
+  /// Call the sink at t_start, at the first step at or after every multiple of this interval
+  /// and at the last step; 0 → every step.
+  double output_interval = 0.0;
+};
+
+/// The state at one instant: Y, Ẏ, Ÿ (units of the DOFs, per s, per s²).
+struct State {
+  double t = 0.0;
+  la::Vector y;
+  la::Vector v;
+  la::Vector a;
+};
+
+/// One history row: the state and the step Δt that reached it (0 at t_start).
+struct Sample {
+  const State& state;
+  double dt;
+  double error_estimate;  ///< this step's relative local error estimate ‖e‖∞ / S
+};
+
+using Sink = std::function<void(const Sample&)>;
+/// An optional scalar of the state (e.g. the energy (4.5)) reported at start and end.
+using Observable = std::function<double(const State&)>;
+
+struct Summary {
+  Status status = Status::completed;
+  std::string message;        ///< for a status other than completed: where and why
+  long steps = 0;             ///< accepted steps
+  long rejected = 0;          ///< rejected attempts (error control)
+  long sink_calls = 0;        ///< rows handed to the sink
+  double t_reached = 0.0;     ///< time of the last accepted (finite) state
+  double dt_min = 0.0;        ///< smallest accepted step (the final step shortened to land on
+                              ///< t_end is not counted unless it is the only one)
+  double dt_max = 0.0;        ///< largest accepted step
+  double dt_min_after_start = 0.0;  ///< smallest accepted step after the initial growth phase
+                                    ///< (after the first step that was not an increase)
+  double error_estimate = 0.0;      ///< Σ of the local estimates ‖e_n‖∞ / S (a global bound)
+  double max_local_error = 0.0;     ///< largest ‖e_n‖∞ / S
+  double cpu_seconds = 0.0;   ///< processor time of the run
+  double observable_start = 0.0;  ///< the observable at t_start (0 when none)
+  double observable_end = 0.0;    ///< the observable at t_reached
+  double growth = 1.0;        ///< max ‖Y‖∞ over the run / max(‖Y(t_start)‖∞, tiny): physics
+  State final_state;          ///< the last accepted (finite) state
+};
+
+/// Pre-conditions of the options (InvalidArgument naming the option, its value, the range).
+void check_options(const Options& options);
+
+/// Integrates the system from Y(t_start) = y0, Ẏ(t_start) = v0; the initial acceleration follows
+/// from equilibrium at t_start (Eq. 42). Each accepted state is offered to sink (see
+/// Options::output_interval); memory does not grow with the number of steps.
+/// Pre: y0, v0 of size system.n_dofs() with finite entries; options valid (InvalidArgument).
+/// A numerical failure is the returned status, with the history up to the last finite state.
+[[nodiscard]] Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
+                                const la::Vector& v0, const Options& options,
+                                const Sink& sink = {}, const Observable& observable = {});
+
+/// Initial acceleration from equilibrium M Ÿ = F − K Y − C Ẏ at t (Eq. 42). Returns false when M
+/// is numerically singular.
+[[nodiscard]] bool initial_acceleration(const dyn::SecondOrderSystem& system, double t,
+                                        const la::Vector& y, const la::Vector& v,
+                                        la::Vector& a);
+
+}  // namespace flexb::integ

@@ -1,0 +1,427 @@
+// Driver test of the time integration module. Test plan (MFEM's style): analytic systems with
+// known solutions — the undamped and damped oscillator (closed form), a constant-coefficient
+// 3-DOF system (matrix exponential of the first-order form), a time-varying 2-DOF system with a
+// manufactured solution — whose errors must fall at the method's order (halving Δt, order
+// ≥ p − 0.1); identities (average acceleration conserves the energy step by step; the jerk rule
+// reproduced from the history it produced); failure cases (NaN, singular M, step collapse) that
+// must stop with a status and keep the history; and contract violations.
+#include "time_integration/time_integration.hpp"
+
+#include "analytic_systems.hpp"
+#include "contracts/contracts.hpp"
+#include "flexb_test_support.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace integ = flexb::integ;
+namespace la = flexb::la;
+using flexb::testing::ConstantSystem;
+using flexb::testing::ManufacturedSystem;
+using flexb::testing::observed_order;
+
+namespace {
+
+la::Vector scalar(const double x) { return la::Vector::Constant(1, x); }
+
+integ::Options constant_options(const double dt, const double t_end) {
+  integ::Options o;
+  o.control = integ::StepControl::constant;
+  o.dt = dt;
+  o.t_end = t_end;
+  return o;
+}
+
+/// Max error of Y over the run against an exact solution.
+double max_error(const flexb::dyn::SecondOrderSystem& s, const la::Vector& y0,
+                 const la::Vector& v0, const integ::Options& o,
+                 const std::function<la::Vector(double)>& exact_y) {
+  double e = 0.0;
+  const auto summary = integ::integrate(s, y0, v0, o, [&](const integ::Sample& x) {
+    e = std::max(e, (x.state.y - exact_y(x.state.t)).cwiseAbs().maxCoeff());
+  });
+  EXPECT_EQ(summary.status, integ::Status::completed);
+  return e;
+}
+
+double energy(const la::Matrix& m, const la::Matrix& k, const integ::State& s) {
+  return 0.5 * s.v.dot(m * s.v) + 0.5 * s.y.dot(k * s.y);
+}
+
+}  // namespace
+
+// The undamped oscillator y = cos ωt: Newmark (1/4, 1/2) and generalised-α converge at order 2.
+// @req R-INT-1 R-INT-4
+TEST(TimeIntegration, OscillatorConvergesAtOrderTwo) {
+  const double omega = 3.0;
+  const auto s = flexb::testing::sdof(1.0, 0.0, omega * omega);
+  const auto exact = [&](const double t) { return scalar(std::cos(omega * t)); };
+  for (const auto method : {integ::Method::newmark, integ::Method::generalized_alpha}) {
+    double previous = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      auto o = constant_options(0.02 / std::pow(2.0, k), 4.0);
+      o.method = method;
+      const double e = max_error(s, scalar(1.0), scalar(0.0), o, exact);
+      if (k > 0) {
+        // Second-order method: the observed order is ≥ 2 − 0.1 (MFEM's convergence rule).
+        EXPECT_GE(observed_order(previous, e, 2.0), 1.9) << integ::to_string(method) << " " << k;
+      }
+      previous = e;
+    }
+    EXPECT_LT(previous, 1e-3);  // an error of (ωΔt)²ωT/24 ≈ 3e-4 at Δt = 0.005: the scale is right
+  }
+}
+
+// Damped oscillator (ζ = 0.05) with the closed-form solution; Newmark with α = 1/6 (linear
+// acceleration, App. C after Eq. 35) is also second order.
+// @req R-INT-1
+TEST(TimeIntegration, DampedOscillatorAndLinearAcceleration) {
+  const double w = 2.0;
+  const double zeta = 0.05;
+  const double wd = w * std::sqrt(1 - zeta * zeta);
+  const auto s = flexb::testing::sdof(1.0, 2 * zeta * w, w * w);
+  const auto exact = [&](const double t) {
+    return scalar(std::exp(-zeta * w * t) *
+                  (std::cos(wd * t) + zeta * w / wd * std::sin(wd * t)));
+  };
+  for (const double alpha : {0.25, 1.0 / 6.0}) {
+    auto o = constant_options(0.01, 5.0);
+    o.newmark_alpha = alpha;
+    const double e1 = max_error(s, scalar(1.0), scalar(0.0), o, exact);
+    o.dt = 0.005;
+    const double e2 = max_error(s, scalar(1.0), scalar(0.0), o, exact);
+    EXPECT_GE(observed_order(e1, e2, 2.0), 1.9) << alpha;
+  }
+}
+
+// Constant-coefficient 3-DOF system: the exact solution is exp(A t) z0 (matrix exponential).
+// @req R-INT-1 R-INT-4
+TEST(TimeIntegration, MultiDofMatchesMatrixExponential) {
+  la::Matrix m(3, 3), c(3, 3), k(3, 3);
+  m << 2, 0.2, 0, 0.2, 1, 0.1, 0, 0.1, 1.5;
+  k << 40, -10, 0, -10, 30, -5, 0, -5, 20;
+  c = 0.01 * m + 0.002 * k;
+  c(0, 1) += 0.3;  // a gyroscopic (skew) part, as C_eq has
+  c(1, 0) -= 0.3;
+  const ConstantSystem s(m, c, k);
+  la::Vector y0(3), v0(3);
+  y0 << 0.1, -0.05, 0.02;
+  v0 << 0.0, 0.3, -0.1;
+  const auto exact = [&](const double t) { return la::Vector(s.exact(t, y0, v0).head(3)); };
+  for (const auto method : {integ::Method::newmark, integ::Method::generalized_alpha}) {
+    auto o = constant_options(0.01, 2.0);
+    o.method = method;
+    o.rho_infinity = 0.5;
+    const double e1 = max_error(s, y0, v0, o, exact);
+    o.dt = 0.005;
+    const double e2 = max_error(s, y0, v0, o, exact);
+    EXPECT_GE(observed_order(e1, e2, 2.0), 1.9) << integ::to_string(method);
+  }
+}
+
+// Time-varying M(t), C(t), K(t), F(t) with a manufactured solution: second order only if the
+// matrices are formed at t + Δt (Newmark) and at t_{n+1−α_f} (generalised-α); forming them at t
+// would drop the order to one, so this test can fail.
+// @req R-INT-1 R-INT-4
+TEST(TimeIntegration, TimeVaryingSystemConvergesAtOrderTwo) {
+  const ManufacturedSystem s;
+  for (const auto method : {integ::Method::newmark, integ::Method::generalized_alpha}) {
+    std::vector<double> e;
+    for (int k = 0; k < 3; ++k) {
+      auto o = constant_options(0.02 / std::pow(2.0, k), 3.0);
+      o.method = method;
+      o.rho_infinity = 0.0;  // the most dissipative member: still second order
+      e.push_back(max_error(s, ManufacturedSystem::y(0), ManufacturedSystem::v(0), o,
+                            &ManufacturedSystem::y));
+    }
+    EXPECT_GE(observed_order(e[0], e[1], 2.0), 1.9) << integ::to_string(method);
+    EXPECT_GE(observed_order(e[1], e[2], 2.0), 1.9) << integ::to_string(method);
+  }
+}
+
+// The initial acceleration comes from equilibrium (Eq. 42): Ÿ(0) of the manufactured solution.
+// @req R-INT-1
+TEST(TimeIntegration, InitialAccelerationFromEquilibrium) {
+  const ManufacturedSystem s;
+  la::Vector a;
+  ASSERT_TRUE(integ::initial_acceleration(s, 0.7, ManufacturedSystem::y(0.7),
+                                          ManufacturedSystem::v(0.7), a));
+  EXPECT_LE((a - ManufacturedSystem::a(0.7)).cwiseAbs().maxCoeff(), flexb::testing::kRoundOff);
+}
+
+// Average acceleration conserves ½ẎᵀMẎ + ½YᵀKY of an undamped constant system exactly in exact
+// arithmetic, for any sequence of steps; 1e4 steps leave round-off only (1e-8 is the
+// requirement's bound; the drift seen is ~1e-13).
+// @req R-INT-5
+TEST(TimeIntegration, AverageAccelerationConservesEnergyConstantAndVariableStep) {
+  la::Matrix m(2, 2), k(2, 2);
+  m << 1, 0.1, 0.1, 2;
+  k << 50, -20, -20, 80;
+  const ConstantSystem s(m, la::zeros(2, 2), k);
+  la::Vector y0(2);
+  y0 << 0.01, -0.02;
+  const la::Vector v0 = la::zeros(2);
+  for (const auto control : {integ::StepControl::constant, integ::StepControl::jerk}) {
+    integ::Options o = constant_options(1e-3, 10.0);
+    o.control = control;
+    o.jerk_critical = 1e-9;
+    double e0 = -1.0;
+    double worst = 0.0;
+    const auto summary = integ::integrate(s, y0, v0, o, [&](const integ::Sample& x) {
+      const double e = energy(m, k, x.state);
+      if (e0 < 0) {
+        e0 = e;
+      }
+      worst = std::max(worst, std::abs(e - e0) / e0);
+    });
+    EXPECT_EQ(summary.status, integ::Status::completed);
+    EXPECT_GE(summary.steps, 10000) << integ::to_string(control);
+    if (control == integ::StepControl::jerk) {
+      EXPECT_LT(summary.dt_min, 0.5 * summary.dt_max);  // the step really varied
+    }
+    EXPECT_LE(worst, 1e-8) << integ::to_string(control);
+  }
+}
+
+// The jerk rule (App. C II): each step follows from the previous by Eq. (50), limited to a
+// factor 4, and never increases right after a decrease nor decreases right after an increase.
+// Reproduced here from the accelerations and steps the run itself reported.
+// @req R-INT-2
+TEST(TimeIntegration, JerkRuleFollowsEquationFiftyWithGuards) {
+  const auto s = flexb::testing::sdof(1.0, 0.0, 400.0);
+  integ::Options o;
+  o.control = integ::StepControl::jerk;
+  o.dt = 1e-6;
+  o.t_end = 2.0;
+  o.jerk_critical = 1e-6;
+  std::vector<double> dts;
+  std::vector<double> accs;
+  const auto summary = integ::integrate(s, scalar(0.01), scalar(0.0), o,
+                                        [&](const integ::Sample& x) {
+                                          dts.push_back(x.dt);
+                                          accs.push_back(x.state.a(0));
+                                        });
+  ASSERT_EQ(summary.status, integ::Status::completed);
+  ASSERT_GT(dts.size(), 10U);
+  int last = 0;
+  int kept = 0;
+  for (std::size_t i = 1; i + 2 < dts.size(); ++i) {
+    const double h = dts[i];
+    const double jn = std::abs(accs[i] - accs[i - 1]) * h * h;  // Eqs. (46), (47)
+    double f = jn > 0 ? std::cbrt(o.jerk_critical / jn) : 4.0;  // Eq. (50)
+    f = std::clamp(f, 0.25, 4.0);
+    if ((f > 1 && last < 0) || (f < 1 && last > 0)) {
+      f = 1.0;
+      ++kept;
+    }
+    last = f > 1 ? 1 : (f < 1 ? -1 : 0);
+    EXPECT_NEAR(dts[i + 1] / h, f, 1e-12) << "step " << i;
+  }
+  EXPECT_GT(kept, 0);  // the guard was exercised
+  // From 1e-6 s the step grows by the factor limit first.
+  EXPECT_NEAR(dts[2] / dts[1], 4.0, 1e-12);
+  EXPECT_LE(summary.dt_min, 1e-6 * (1 + 1e-12));
+  EXPECT_GT(summary.dt_min_after_start, 10 * summary.dt_min);
+}
+
+// Error control: the estimated local error meets the tolerance, a too large first step is
+// rejected, and a tighter tolerance gives a smaller true error (the estimate is an estimate).
+// @req R-INT-3
+TEST(TimeIntegration, ErrorControlMeetsToleranceWithRejection) {
+  const double omega = 5.0;
+  const auto s = flexb::testing::sdof(1.0, 0.0, omega * omega);
+  const auto exact = [&](const double t) { return scalar(std::cos(omega * t)); };
+  double previous = HUGE_VAL;
+  for (const double tol : {1e-3, 1e-5, 1e-7}) {
+    integ::Options o;
+    o.control = integ::StepControl::error;
+    o.tolerance = tol;
+    o.dt = 0.5;  // far too large: must be rejected
+    o.t_end = 3.0;
+    double e = 0.0;
+    const auto summary = integ::integrate(s, scalar(1.0), scalar(0.0), o,
+                                          [&](const integ::Sample& x) {
+                                            EXPECT_LE(x.error_estimate, tol);
+                                            e = std::max(e, std::abs(x.state.y(0) -
+                                                                     exact(x.state.t)(0)));
+                                          });
+    EXPECT_EQ(summary.status, integ::Status::completed);
+    EXPECT_GE(summary.rejected, 1);
+    EXPECT_LE(summary.max_local_error, tol);
+    EXPECT_GT(summary.error_estimate, 0.0);
+    EXPECT_LT(e, previous);
+    previous = e;
+  }
+}
+
+// A divergence is physics: ÿ − y = 0 grows like cosh t; the run completes and reports the growth.
+// @req R-INT-6
+TEST(TimeIntegration, GrowthIsReportedAsCompleted) {
+  const auto s = flexb::testing::sdof(1.0, 0.0, -1.0);
+  const auto summary = integ::integrate(s, scalar(1.0), scalar(0.0), constant_options(1e-3, 10.0));
+  EXPECT_EQ(summary.status, integ::Status::completed);
+  // Growth cosh(10) = 11013; second-order error (Δt² T/12 relative ≈ 1e-5).
+  EXPECT_TRUE(flexb::testing::near(summary.growth, std::cosh(10.0), 1e-4));
+  EXPECT_EQ(integ::to_string(summary.status), "completed");
+}
+
+// NaN in the matrices after t = 0.505 stops the run with a status; the history up to the last
+// finite state was delivered.
+// @req R-INT-6
+TEST(TimeIntegration, NonFiniteStopsWithHistoryKept) {
+  const flexb::testing::FunctionSystem s(1, [](const double t, flexb::dyn::SystemMatrices& m) {
+    m.M = la::Matrix::Constant(1, 1, 1.0);
+    m.C = la::zeros(1, 1);
+    m.K = la::Matrix::Constant(1, 1, t > 0.505 ? std::numeric_limits<double>::quiet_NaN() : 1.0);
+    m.F = la::zeros(1);
+  });
+  double last_t = -1;
+  long rows = 0;
+  const auto summary = integ::integrate(s, scalar(1.0), scalar(0.0), constant_options(0.01, 1.0),
+                                        [&](const integ::Sample& x) {
+                                          last_t = x.state.t;
+                                          ++rows;
+                                        });
+  EXPECT_EQ(summary.status, integ::Status::non_finite);
+  EXPECT_NEAR(summary.t_reached, 0.5, 1e-9);
+  EXPECT_NEAR(last_t, 0.5, 1e-9);
+  EXPECT_EQ(rows, summary.sink_calls);
+  EXPECT_NE(summary.message.find("non-finite"), std::string::npos);
+  EXPECT_TRUE(summary.final_state.y.allFinite());
+}
+
+// A singular mass matrix (initial accelerations) and a singular effective matrix are statuses.
+// @req R-INT-6
+TEST(TimeIntegration, SingularSystemIsAStatus) {
+  const auto zero = flexb::testing::sdof(0.0, 0.0, 0.0);
+  const auto s0 = integ::integrate(zero, scalar(1.0), scalar(0.0), constant_options(0.01, 1.0));
+  EXPECT_EQ(s0.status, integ::Status::singular_system);
+  EXPECT_NE(s0.message.find("Eq. 42"), std::string::npos);
+  // M singular only after t = 0.255: the effective matrix S = M + βΔt² K = 0 there.
+  const flexb::testing::FunctionSystem s(1, [](const double t, flexb::dyn::SystemMatrices& m) {
+    m.M = la::Matrix::Constant(1, 1, t > 0.255 ? 0.0 : 1.0);
+    m.C = la::zeros(1, 1);
+    m.K = la::zeros(1, 1);
+    m.F = la::zeros(1);
+  });
+  const auto s1 = integ::integrate(s, scalar(1.0), scalar(0.0), constant_options(0.01, 1.0));
+  EXPECT_EQ(s1.status, integ::Status::singular_system);
+  EXPECT_NEAR(s1.t_reached, 0.25, 1e-9);
+  EXPECT_EQ(integ::to_string(s1.status), "stopped: singular system");
+}
+
+// A solution with a finite-time singularity (y = 1/(1 − t) ⇒ the error-controlled step must
+// shrink without bound) stops with a step-collapse status before t = 1.
+// @req R-INT-6
+TEST(TimeIntegration, StepCollapseIsAStatus) {
+  // ÿ = 2 y³ has the solution y = 1/(1 − t) with y(0) = 1, ẏ(0) = 1. Linear in the state at each
+  // instant is required, so K(t) = −2 y*(t)² along the known solution (a linear system whose
+  // coefficient blows up at t = 1).
+  const flexb::testing::FunctionSystem s(1, [](const double t, flexb::dyn::SystemMatrices& m) {
+    const double ys = 1.0 / (1.0 - std::min(t, 1.0 - 1e-300));
+    m.M = la::Matrix::Constant(1, 1, 1.0);
+    m.C = la::zeros(1, 1);
+    m.K = la::Matrix::Constant(1, 1, -2.0 * ys * ys);
+    m.F = la::zeros(1);
+  });
+  integ::Options o;
+  o.control = integ::StepControl::error;
+  o.tolerance = 1e-6;
+  o.t_end = 2.0;
+  o.dt = 1e-3;
+  o.dt_floor = 1e-9;
+  const auto summary = integ::integrate(s, scalar(1.0), scalar(1.0), o);
+  EXPECT_TRUE(summary.status == integ::Status::step_collapse ||
+              summary.status == integ::Status::non_finite)
+      << integ::to_string(summary.status);
+  EXPECT_LT(summary.t_reached, 1.0);
+  EXPECT_GT(summary.t_reached, 0.9);
+}
+
+// Output decimation: rows at t_start, at each output interval and at the end; the observable is
+// reported at both ends; memory does not depend on the number of steps (nothing is stored).
+// @req R-INT-7
+TEST(TimeIntegration, OutputIntervalAndObservable) {
+  const auto s = flexb::testing::sdof(1.0, 0.0, 1.0);
+  auto o = constant_options(1e-3, 1.0);
+  o.output_interval = 0.1;
+  std::vector<double> times;
+  const auto summary = integ::integrate(
+      s, scalar(1.0), scalar(0.0), o, [&](const integ::Sample& x) { times.push_back(x.state.t); },
+      [](const integ::State& x) { return 0.5 * x.v(0) * x.v(0) + 0.5 * x.y(0) * x.y(0); });
+  ASSERT_EQ(times.size(), 11U);  // t = 0, 0.1, …, 1.0
+  EXPECT_NEAR(times[3], 0.3, 1e-9);
+  EXPECT_NEAR(times.back(), 1.0, 1e-12);
+  EXPECT_EQ(summary.steps, 1000);
+  EXPECT_TRUE(flexb::testing::near(summary.observable_start, 0.5, flexb::testing::kRoundOff));
+  EXPECT_TRUE(flexb::testing::near(summary.observable_end, 0.5, 1e-10));  // conserved (R-INT-5)
+  EXPECT_NEAR(summary.dt_min, 1e-3, 1e-12);
+  EXPECT_GE(summary.cpu_seconds, 0.0);
+}
+
+// The last step is shortened to land on t_end; it does not count as Δt_min.
+// @req R-INT-7
+TEST(TimeIntegration, LastStepLandsOnEnd) {
+  const auto s = flexb::testing::sdof(1.0, 0.0, 1.0);
+  const auto summary = integ::integrate(s, scalar(1.0), scalar(0.0), constant_options(0.3, 1.0));
+  EXPECT_EQ(summary.steps, 4);
+  EXPECT_NEAR(summary.t_reached, 1.0, 1e-15);
+  EXPECT_NEAR(summary.dt_min, 0.3, 1e-15);
+  const auto one = integ::integrate(s, scalar(1.0), scalar(0.0), constant_options(5.0, 1.0));
+  EXPECT_EQ(one.steps, 1);
+  EXPECT_NEAR(one.dt_min, 1.0, 1e-15);
+  EXPECT_EQ(one.growth, 1.0);
+  const auto zero = integ::integrate(s, scalar(0.0), scalar(0.0), constant_options(0.5, 1.0));
+  EXPECT_EQ(zero.growth, 0.0);  // Y(t_start) = 0: no growth ratio
+  EXPECT_EQ(zero.error_estimate, 0.0);
+}
+
+// Contract violations name the option and its value.
+// @req R-INT-8
+TEST(TimeIntegration, InvalidOptionsThrow) {
+  using flexb::testing::throws_with;
+  const auto s = flexb::testing::sdof(1.0, 0.0, 1.0);
+  const auto run = [&](const integ::Options& o) {
+    (void)integ::integrate(s, scalar(1.0), scalar(0.0), o);
+  };
+  integ::Options o;
+  o.newmark_alpha = 0.6;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "newmark_alpha = 0.6"));
+  o = {};
+  o.newmark_delta = 0.4;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "newmark_delta"));
+  o = {};
+  o.rho_infinity = 1.5;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "rho_infinity"));
+  o = {};
+  o.t_end = -1.0;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "t_end"));
+  o = {};
+  o.dt = 0.0;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "dt = 0"));
+  o = {};
+  o.jerk_critical = -1.0;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "jerk_critical"));
+  o = {};
+  o.max_factor = 0.5;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "max_factor"));
+  o = {};
+  o.tolerance = 0.0;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "tolerance"));
+  o = {};
+  o.output_interval = -1.0;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "output_interval"));
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>(
+      [&] { (void)integ::integrate(s, la::zeros(2), scalar(0.0), integ::Options{}); },
+      "y0.size()"));
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>(
+      [&] { (void)integ::integrate(s, scalar(NAN), scalar(0.0), integ::Options{}); }, "y0"));
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>(
+      [&] { (void)integ::integrate(s, scalar(0.0), la::zeros(3), integ::Options{}); },
+      "v0.size()"));
+  EXPECT_EQ(integ::to_string(integ::Method::generalized_alpha), "generalized-alpha");
+  EXPECT_EQ(integ::to_string(integ::StepControl::error), "error");
+  EXPECT_EQ(integ::to_string(integ::StepControl::jerk), "jerk");
+  EXPECT_EQ(integ::to_string(integ::Status::step_collapse), "stopped: step collapse");
+}
