@@ -39,7 +39,9 @@ public:
   }
 
 private:
-  la::Matrix m_, c_, k_;
+  la::Matrix m_;
+  la::Matrix c_;
+  la::Matrix k_;
 };
 
 /// Time-varying 2-DOF system with the manufactured solution

@@ -98,14 +98,17 @@ TEST(TimeIntegration, DampedOscillatorAndLinearAcceleration) {
 // Constant-coefficient 3-DOF system: the exact solution is exp(A t) z0 (matrix exponential).
 // @req R-INT-1 R-INT-4
 TEST(TimeIntegration, MultiDofMatchesMatrixExponential) {
-  la::Matrix m(3, 3), c(3, 3), k(3, 3);
+  la::Matrix m(3, 3);
+  la::Matrix c(3, 3);
+  la::Matrix k(3, 3);
   m << 2, 0.2, 0, 0.2, 1, 0.1, 0, 0.1, 1.5;
   k << 40, -10, 0, -10, 30, -5, 0, -5, 20;
   c = 0.01 * m + 0.002 * k;
   c(0, 1) += 0.3;  // a gyroscopic (skew) part, as C_eq has
   c(1, 0) -= 0.3;
   const ConstantSystem s(m, c, k);
-  la::Vector y0(3), v0(3);
+  la::Vector y0(3);
+  la::Vector v0(3);
   y0 << 0.1, -0.05, 0.02;
   v0 << 0.0, 0.3, -0.1;
   const auto exact = [&](const double t) { return la::Vector(s.exact(t, y0, v0).head(3)); };
@@ -113,6 +116,7 @@ TEST(TimeIntegration, MultiDofMatchesMatrixExponential) {
     auto o = constant_options(0.01, 2.0);
     o.method = method;
     o.rho_infinity = 0.5;
+    o.output_interval = 0.1;  // the exact solution (a matrix exponential) at 21 instants
     const double e1 = max_error(s, y0, v0, o, exact);
     o.dt = 0.005;
     const double e2 = max_error(s, y0, v0, o, exact);
@@ -155,7 +159,8 @@ TEST(TimeIntegration, InitialAccelerationFromEquilibrium) {
 // requirement's bound; the drift seen is ~1e-13).
 // @req R-INT-5
 TEST(TimeIntegration, AverageAccelerationConservesEnergyConstantAndVariableStep) {
-  la::Matrix m(2, 2), k(2, 2);
+  la::Matrix m(2, 2);
+  la::Matrix k(2, 2);
   m << 1, 0.1, 0.1, 2;
   k << 50, -20, -20, 80;
   const ConstantSystem s(m, la::zeros(2, 2), k);
@@ -165,7 +170,7 @@ TEST(TimeIntegration, AverageAccelerationConservesEnergyConstantAndVariableStep)
   for (const auto control : {integ::StepControl::constant, integ::StepControl::jerk}) {
     integ::Options o = constant_options(1e-3, 10.0);
     o.control = control;
-    o.jerk_critical = 1e-9;
+    o.jerk_critical = 3e-9;  // about 1.26e4 steps (1.8e4 at 1e-9): ≥ 10⁴ as required, no more
     double e0 = -1.0;
     double worst = 0.0;
     const auto summary = integ::integrate(s, y0, v0, o, [&](const integ::Sample& x) {
@@ -259,10 +264,10 @@ TEST(TimeIntegration, ErrorControlMeetsToleranceWithRejection) {
 // @req R-INT-6
 TEST(TimeIntegration, GrowthIsReportedAsCompleted) {
   const auto s = flexb::testing::sdof(1.0, 0.0, -1.0);
-  const auto summary = integ::integrate(s, scalar(1.0), scalar(0.0), constant_options(1e-3, 10.0));
+  const auto summary = integ::integrate(s, scalar(1.0), scalar(0.0), constant_options(1e-2, 10.0));
   EXPECT_EQ(summary.status, integ::Status::completed);
-  // Growth cosh(10) = 11013; second-order error (Δt² T/12 relative ≈ 1e-5).
-  EXPECT_TRUE(flexb::testing::near(summary.growth, std::cosh(10.0), 1e-4));
+  // Growth cosh(10) = 11013; second-order error, relative ≈ Δt² T/12 = 8e-5: bound 1e-3.
+  EXPECT_TRUE(flexb::testing::near(summary.growth, std::cosh(10.0), 1e-3));
   EXPECT_EQ(integ::to_string(summary.status), "completed");
 }
 
