@@ -17,7 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <cctype>
 #include <set>
 #include <sstream>
 #include <string>
@@ -225,10 +225,12 @@ TEST(CiGates, GateDefinitionsAreNotWeakened) {
   const std::string check = read(kSource / "tools" / "check");
   EXPECT_TRUE(contains(check, "set -euo pipefail"));
   // Coverage gate: gcovr fails under a line coverage that must stay >= 90 %.
-  const std::regex coverage(R"(--fail-under-line\s+([0-9.]+))");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(check, m, coverage)) << "tools/check has no --fail-under-line";
-  EXPECT_GE(std::stod(m[1].str()), 90.0);
+  // (std::regex is avoided in this file: GCC 12 reports a false -Wmaybe-uninitialized inside
+  // libstdc++'s regex automaton at -Og, GCC bug 105562.)
+  const std::string flag = "--fail-under-line ";
+  const auto at = check.find(flag);
+  ASSERT_NE(at, std::string::npos) << "tools/check has no --fail-under-line";
+  EXPECT_GE(std::stod(check.substr(at + flag.size())), 90.0);
   EXPECT_TRUE(contains(check, "--filter 'src/'"));
   EXPECT_TRUE(contains(check, "ctest --preset coverage"));
   // Sanitizers: the whole suite again under the asan preset, which enables ASan and UBSan.
@@ -264,7 +266,6 @@ TEST(Portability, DependenciesAreDebianPackagesOnly) {
   for (const char* fetch : {"pip install", "pip3 install", "curl ", "wget ", "git clone"}) {
     EXPECT_FALSE(contains(setup, fetch)) << "tools/setup downloads outside apt: " << fetch;
   }
-  const std::regex find_package(R"(find_package\(\s*(\w+))");
   std::set<std::string> found;
   for (auto it = fs::recursive_directory_iterator(kSource); it != fs::recursive_directory_iterator();
        ++it) {
@@ -280,9 +281,18 @@ TEST(Portability, DependenciesAreDebianPackagesOnly) {
     for (const char* fetch : {"FetchContent", "ExternalProject", "file(DOWNLOAD"}) {
       EXPECT_FALSE(contains(text, fetch)) << it->path() << " downloads: " << fetch;
     }
-    for (auto m = std::sregex_iterator(text.begin(), text.end(), find_package);
-         m != std::sregex_iterator(); ++m) {
-      found.insert((*m)[1].str());
+    for (auto at = text.find("find_package("); at != std::string::npos;
+         at = text.find("find_package(", at + 1)) {
+      auto begin = at + std::string("find_package(").size();
+      while (begin < text.size() && std::isspace(static_cast<unsigned char>(text[begin])) != 0) {
+        ++begin;
+      }
+      auto end = begin;
+      while (end < text.size() &&
+             (std::isalnum(static_cast<unsigned char>(text[end])) != 0 || text[end] == '_')) {
+        ++end;
+      }
+      found.insert(text.substr(begin, end - begin));
     }
   }
   EXPECT_TRUE(found.contains("Eigen3")) << "the scan found no find_package at all";
