@@ -110,16 +110,30 @@ TEST(UsesRelation, ConsistentHierarchyPasses) {
                      "| `flexb` | main program | `a`, `b` | implemented | — |"});
   write(root / "src" / "a" / "CMakeLists.txt", "flexb_module(NAME a SOURCES a.cpp)\n");
   write_module(root, "b", "a");
-  // The main program links its modules with target_link_libraries, not flexb_module.
+  // The main program links its modules with target_link_libraries, not flexb_module: one
+  // literally, the others through a set(<x>_uses …) list and a loop over flexb_${u}.
   write(root / "src" / "flexb" / "CMakeLists.txt",
-        "add_executable(flexb main.cpp)\n"
-        "target_link_libraries(flexb PRIVATE flexb_a\n  flexb_b flexb_warnings)\n");
+        "set(flexb_main_uses b)  # its modules\nadd_executable(flexb main.cpp)\n"
+        "target_link_libraries(flexb PRIVATE flexb_a flexb_warnings)\n"
+        "foreach(u IN LISTS flexb_main_uses)\n  target_link_libraries(flexb PRIVATE flexb_${u})\n"
+        "endforeach()\n");
   const ToolRun r = check_uses(root);
   EXPECT_EQ(r.status, 0) << r.output;
   // b's planned use of c counts: c is level 1, b level 2, the main program level 3.
   EXPECT_TRUE(contains(r.output, "level 2: b\n")) << r.output;
   EXPECT_TRUE(contains(r.output, "level 3: flexb\n")) << r.output;
   EXPECT_TRUE(contains(r.output, "c (planned)")) << r.output;
+}
+
+// @req NFR-TRACE-2
+TEST(UsesRelation, PlannedUseThatCameTrueIsOnlyAWarning) {
+  const fs::path root = fresh("uses-early");
+  write_guide(root, {"| `a` | A | — | implemented | — |", "| `d` | D | — | implemented | `a` |"});
+  write(root / "src" / "a" / "CMakeLists.txt", "flexb_module(NAME a SOURCES a.cpp)\n");
+  write_module(root, "d", "a");  // the guide lists a under d's planned uses
+  const ToolRun r = check_uses(root);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "warning: module-guide/MG.md:6: d now uses a")) << r.output;
 }
 
 // @req NFR-TRACE-2
