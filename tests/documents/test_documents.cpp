@@ -317,3 +317,27 @@ TEST(Portability, DependenciesAreDebianPackagesOnly) {
         << "find_package(" << dep << ") needs " << known->second << ", not in tools/setup";
   }
 }
+
+// @req NFR-TRACE-5
+TEST(InterfaceIndex, ListsEveryModuleAndEverySpecification) {
+  const std::string index = read(kSource / "interfaces" / "README.md");
+  ASSERT_FALSE(index.empty()) << "interfaces/README.md is missing";
+  // Every module folder (except the main program, which App. H gives no MIS) has a row naming
+  // its specification file.
+  for (const auto& entry : fs::directory_iterator(kSource / "src")) {
+    const std::string folder = entry.path().filename().string();
+    if (!fs::exists(entry.path() / "CMakeLists.txt") || folder == "flexb") {
+      continue;
+    }
+    EXPECT_TRUE(contains(index, folder + ".md"))
+        << "interfaces/README.md has no row for src/" << folder << " (its spec " << folder
+        << ".md)";
+  }
+  // Every specification in interfaces/ is listed.
+  for (const auto& entry : fs::directory_iterator(kSource / "interfaces")) {
+    const std::string name = entry.path().filename().string();
+    if (name != "README.md" && entry.path().extension() == ".md") {
+      EXPECT_TRUE(contains(index, name)) << "interfaces/README.md does not list " << name;
+    }
+  }
+}
