@@ -341,3 +341,69 @@ TEST(InterfaceIndex, ListsEveryModuleAndEverySpecification) {
     }
   }
 }
+
+namespace {
+
+/// The theory IDs ("IM:variableDomainElement", "A:axiallyRigid", …) cited in a text: a prefix
+/// TM, GD, DD, IM, A, LC or UC after a non-alphanumeric character, a colon, then a lower-case
+/// letter and letters or digits.
+std::set<std::string> cited_ids(const std::string& text) {
+  std::set<std::string> ids;
+  for (const std::string prefix : {"TM:", "GD:", "DD:", "IM:", "A:", "LC:", "UC:"}) {
+    for (auto at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at + 1)) {
+      const auto after = at + prefix.size();
+      const bool starts = at == 0 || std::isalnum(static_cast<unsigned char>(text[at - 1])) == 0;
+      if (!starts || after >= text.size() ||
+          std::islower(static_cast<unsigned char>(text[after])) == 0) {
+        continue;
+      }
+      auto end = after;
+      while (end < text.size() && std::isalnum(static_cast<unsigned char>(text[end])) != 0) {
+        ++end;
+      }
+      ids.insert(text.substr(at, end - at));
+    }
+  }
+  return ids;
+}
+
+}  // namespace
+
+// @req NFR-TRACE-6
+TEST(TheoryIds, EveryCitedIdIsDefinedInTheSrs) {
+  const std::string srs = read(kSource / "requirements" / "SRS.md");
+  ASSERT_FALSE(srs.empty());
+  // Defined: the heading of a model ("#### IM:<id> — …") or the first cell of a table row
+  // ("| A:<id> | …", "| LC:<id> | …").
+  std::set<std::string> defined;
+  std::istringstream lines(srs);
+  for (std::string line; std::getline(lines, line);) {
+    for (const std::string lead : {"#### ", "| "}) {
+      if (line.starts_with(lead)) {
+        const auto ids = cited_ids(line.substr(lead.size(), line.find(' ', lead.size()) - lead.size()));
+        defined.insert(ids.begin(), ids.end());
+      }
+    }
+  }
+  EXPECT_TRUE(defined.contains("IM:variableDomainElement"));
+  EXPECT_TRUE(defined.contains("A:axiallyRigid"));
+  EXPECT_TRUE(defined.contains("LC:rotationParametrisation"));
+  EXPECT_FALSE(cited_ids("std::vector, http://x, Type A: none, IMA:x").size() > 0);
+  // Cited anywhere in the documents, sources and tests.
+  for (const char* top : {"requirements", "module-guide", "interfaces", "src", "tests", "verification"}) {
+    if (!fs::exists(kSource / top)) {
+      continue;
+    }
+    for (const auto& entry : fs::recursive_directory_iterator(kSource / top)) {
+      const auto ext = entry.path().extension();
+      if (!entry.is_regular_file() || (ext != ".md" && ext != ".hpp" && ext != ".cpp")) {
+        continue;
+      }
+      for (const auto& id : cited_ids(read(entry.path()))) {
+        EXPECT_TRUE(defined.contains(id))
+            << fs::relative(entry.path(), kSource) << " cites " << id
+            << ", which requirements/SRS.md does not define";
+      }
+    }
+  }
+}
