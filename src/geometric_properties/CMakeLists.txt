@@ -1,0 +1,1 @@
+flexb_module(NAME geometric_properties SOURCES geometric_properties.cpp USES contracts)

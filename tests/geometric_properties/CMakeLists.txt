@@ -1,0 +1,2 @@
+flexb_test(NAME test_geometric_properties SOURCES test_geometric_properties.cpp
+           USES geometric_properties contracts)
