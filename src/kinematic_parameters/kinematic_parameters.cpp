@@ -60,25 +60,15 @@ AxialState state_of(const Perturbed& p, const double t) {
           -amplitude * w * w * w * cs};
 }
 
-/// Sum of the magnitudes of the terms of L(t): the scale of its evaluation round-off.
-double length_scale(const ProfileParameters& parameters, const double t) {
-  return std::visit(
-      Overloaded{
-          [t](const Polynomial& p) {
-            return std::abs(p.L0) + std::abs(p.v * t) + std::abs(0.5 * p.a * t * t);
-          },
-          [t](const SmoothRamp& p) {
-            return std::abs(p.L0) + std::abs(p.c / p.tau * t) + std::abs(p.c) / kTwoPi;
-          },
-          [](const Parabolic&) { return 0.0; },
-          [t](const Perturbed& p) {
-            return std::abs(p.L0) * (1.0 + std::abs(p.epsilon)) + std::abs(p.v * t);
-          }},
-      parameters);
+/// Round-off allowance of one evaluation of L(t): 8u times the sum of the magnitudes of the
+/// terms of L.
+double round_off(const Polynomial& p, const double t) {
+  return kEvaluationRoundOff *
+         (std::abs(p.L0) + std::abs(p.v * t) + std::abs(0.5 * p.a * t * t));
 }
 
-double round_off(const ProfileParameters& parameters, const double t) {
-  return kEvaluationRoundOff * length_scale(parameters, t);
+double round_off(const Perturbed& p, const double t) {
+  return kEvaluationRoundOff * (std::abs(p.L0) * (1.0 + std::abs(p.epsilon)) + std::abs(p.v * t));
 }
 
 /// Smallest s in (0, s_max] with L_b + V s + a s²/2 ≤ 0, given L_b > 0 (exact roots).
@@ -123,36 +113,28 @@ std::optional<double> first_polynomial_zero(const double L_b, const double V, co
   return std::nullopt;
 }
 
-/// The next interior extremum of L after t (a zero of L̇), or +∞ when L is monotone there.
-double next_extremum(const ProfileParameters& parameters, const double t) {
-  return std::visit(
-      Overloaded{[](const Polynomial&) { return kInfinity; },
-                 // L̇ = (c/τ)(1 − cos 2πt/τ) never changes sign: L is monotone (and constant
-                 // after τ with hold).
-                 [](const SmoothRamp&) { return kInfinity; },
-                 [](const Parabolic&) { return kInfinity; },  // L̇ = η/(2√t) > 0
-                 [t](const Perturbed& p) {
-                   // L̇ = εL0 ω̂ cos ω̂t + v = 0 ⇔ cos ω̂t = −v/(εL0 ω̂).
-                   const double amplitude = p.L0 * p.epsilon * p.omega;
-                   if (amplitude == 0.0 || std::abs(p.v) >= std::abs(amplitude)) {
-                     return kInfinity;  // L̇ does not change sign
-                   }
-                   const double phi = std::acos(-p.v / amplitude);  // in (0, π)
-                   const double w = std::abs(p.omega);
-                   // Zeros at ω̂t = 2πk ± φ (the set is symmetric, so |ω̂| serves both signs).
-                   const double k0 = std::floor(w * t / kTwoPi);
-                   double best = kInfinity;
-                   for (double k = k0 - 1.0; k <= k0 + 1.0; k += 1.0) {
-                     for (const double offset : {-phi, phi}) {
-                       const double candidate = (kTwoPi * k + offset) / w;
-                       if (candidate > t) {
-                         best = std::min(best, candidate);
-                       }
-                     }
-                   }
-                   return best;
-                 }},
-      parameters);
+/// The next interior extremum of the perturbed L after t (a zero of L̇), or +∞ when L̇ does not
+/// change sign.
+double next_extremum(const Perturbed& p, const double t) {
+  // L̇ = εL0 ω̂ cos ω̂t + v = 0 ⇔ cos ω̂t = −v/(εL0 ω̂).
+  const double amplitude = p.L0 * p.epsilon * p.omega;
+  if (amplitude == 0.0 || std::abs(p.v) >= std::abs(amplitude)) {
+    return kInfinity;  // L̇ does not change sign: L is monotone
+  }
+  const double phi = std::acos(-p.v / amplitude);  // in (0, π)
+  const double w = std::abs(p.omega);
+  // Zeros at ω̂t = 2πk ± φ (the set is symmetric, so |ω̂| serves both signs of ω̂).
+  const double k0 = std::floor(w * t / kTwoPi);
+  double best = kInfinity;
+  for (double k = k0 - 1.0; k <= k0 + 1.0; k += 1.0) {
+    for (const double offset : {-phi, phi}) {
+      const double candidate = (kTwoPi * k + offset) / w;
+      if (candidate > t) {
+        best = std::min(best, candidate);
+      }
+    }
+  }
+  return best;
 }
 
 /// Refines a crossing in (p, q] with L(p) > 0 ≥ L(q); returns the bracket end with L ≤ 0.
@@ -249,7 +231,7 @@ std::optional<double> first_nonpositive_length(const AxialProfile& profile, cons
   }
   if (const auto* p = std::get_if<Polynomial>(&parameters)) {
     const double s_max = t_end - t_begin;
-    const double delta = round_off(parameters, t_begin) + round_off(parameters, t_end);
+    const double delta = round_off(*p, t_begin) + round_off(*p, t_end);
     const std::optional<double> s =
         first_polynomial_zero(begin.L, begin.L_dot, p->a, s_max, delta);
     if (!s) {
@@ -257,25 +239,33 @@ std::optional<double> first_nonpositive_length(const AxialProfile& profile, cons
     }
     return std::min(t_begin + *s, t_end);
   }
-  if (const auto* p = std::get_if<Perturbed>(&parameters)) {
-    // Lower bound L ≥ L0(1 − |ε|) + min(v t_begin, v t_end): no zero possible when positive.
-    if (p->L0 * (1.0 - std::abs(p->epsilon)) + std::min(p->v * t_begin, p->v * t_end) > 0.0) {
+  // Smooth ramp: L̇ = (c/τ)(1 − cos 2πt/τ) never changes sign, so L is monotone (and constant
+  // after τ with hold): one piece. Perturbed: pieces between consecutive extrema.
+  const auto* perturbation = std::get_if<Perturbed>(&parameters);
+  if (perturbation != nullptr) {
+    // Lower bound L ≥ L0(1 − |ε|) + min(v t_begin, v t_end): no zero (nor a touch within
+    // round-off) possible when it exceeds the round-off of evaluating L.
+    const Perturbed& p = *perturbation;
+    const double bound = p.L0 * (1.0 - std::abs(p.epsilon)) + std::min(p.v * t_begin, p.v * t_end);
+    if (bound > round_off(p, std::max(std::abs(t_begin), std::abs(t_end)))) {
       return std::nullopt;
     }
   }
-  // Monotone pieces between consecutive extrema: L can reach zero inside a piece only at its
-  // end point being ≤ 0 (or touching zero at an extremum).
+  // On a monotone piece L can reach zero only if it is ≤ 0 at the piece's end (or touches zero
+  // at an extremum).
   const double scale = t_end - t_begin;
   double piece_begin = t_begin;
   double L_begin = begin.L;
   while (piece_begin < t_end) {
-    const double extremum = next_extremum(parameters, piece_begin);
+    const double extremum =
+        perturbation != nullptr ? next_extremum(*perturbation, piece_begin) : kInfinity;
     const double piece_end = std::min(extremum, t_end);
     const double L_end = profile.at(piece_end).L;
     if (L_end <= 0.0) {
       return refine_crossing(profile, piece_begin, piece_end, L_begin, L_end, scale);
     }
-    if (piece_end == extremum && L_end <= round_off(parameters, piece_end)) {
+    if (perturbation != nullptr && piece_end == extremum &&
+        L_end <= round_off(*perturbation, piece_end)) {
       return piece_end;  // a minimum touching zero to within round-off
     }
     piece_begin = piece_end;

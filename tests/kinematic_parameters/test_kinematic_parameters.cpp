@@ -470,6 +470,15 @@ TEST(KinematicParameters, FirstZeroOfAQuadraticTouchingZero) {
   ASSERT_TRUE(t.has_value());
   EXPECT_TRUE(near(*t, t0, 0.0, 2.0 * std::sqrt(8.0 * kU * k * t0 * t0 / k)));
   EXPECT_EQ(kin::first_nonpositive_length(kin::polynomial(1.0, -2.0, 2.0), 0.0, 3.0), 1.0);
+  // k = 0.7 m/s², t0 = 2.9 s: here the computed discriminant v² − 2aL0 is −3.6e-15 (round-off),
+  // the roots are complex in floating point, and the vertex is returned as the touching point.
+  const kin::AxialProfile complex_roots = kin::polynomial(0.7 * 2.9 * 2.9, -2.0 * 0.7 * 2.9, 1.4);
+  {
+    const auto& q = std::get<kin::Polynomial>(complex_roots.parameters());
+    ASSERT_LT(q.v * q.v - 2.0 * q.a * q.L0, 0.0);
+  }
+  EXPECT_TRUE(near(kin::first_nonpositive_length(complex_roots, 0.0, 5.0).value(), 2.9, 0.0,
+                   2.0 * std::sqrt(8.0 * kU * 0.7 * 2.9 * 2.9 / 0.7)));
   // The touching point outside the interval: nothing.
   EXPECT_FALSE(kin::first_nonpositive_length(p, 0.0, 1.2).has_value());
 }
@@ -525,6 +534,12 @@ TEST(KinematicParameters, FirstZeroOfPerturbedProfileBetweenSamples) {
   const kin::AxialProfile touch = kin::perturbed(0.5, 0.0, 1.0, om);
   const double tt = kin::first_nonpositive_length(touch, 0.0, 1.0).value();
   EXPECT_TRUE(near(tt, 1.5 * kPi / om, 0.0, 2.0 * std::sqrt(8.0 * kU * 1.0 / (0.5 * om * om))));
+  // ε = 1 − 1.1e-16 (the double below 1): the minimum L0(1 − ε) = 5.6e-17 m is positive but
+  // within the round-off of evaluating L (8u·L0(1 + ε)): returned as a touch, at the minimum.
+  const kin::AxialProfile almost = kin::perturbed(0.5, 0.0, std::nextafter(1.0, 0.0), om);
+  const double ta = kin::first_nonpositive_length(almost, 0.0, 1.0).value();
+  EXPECT_GT(almost.at(ta).L, 0.0);
+  EXPECT_TRUE(near(ta, 1.5 * kPi / om, 1e-12));
   // Small perturbation (Table 4.3 case 1, ε = 0.0133, ω̂ = 40 rad/s) of a retraction: the zero
   // near L0/|v| = 4.585 s, against the independent reference (dt = 1e-4 s ≪ the 0.157 s period).
   const kin::AxialProfile r = kin::perturbed(0.525, -0.1145, 0.0133, 40.0);
