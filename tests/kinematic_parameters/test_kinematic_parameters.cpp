@@ -264,6 +264,12 @@ TEST(KinematicParameters, PerturbedClosedForm) {
   EXPECT_TRUE(near(b.L_dot, -L0 * eps * om + v, kRoundOff));
   EXPECT_TRUE(near(b.L_ddot, 0.0, 0.0, kRoundOff * L0 * eps * om * om));
   EXPECT_TRUE(near(b.L_dddot, L0 * eps * om * om * om, kRoundOff));
+  // The perturbation's amplitude is εL0: (4.17) reads "εL0 ≈ 7 mm", and Table 4.3's ε give
+  // 0.0165 · 0.4255 m = 7.02 mm and 0.0133 · 0.525 m = 6.98 mm. Tolerance: "≈ 7 mm" printed to
+  // one digit, ±0.5 mm.
+  EXPECT_TRUE(near(a.L - L0 - v * t1, 7e-3, 0.0, 0.5e-3));
+  EXPECT_TRUE(near(kin::perturbed(0.525, -0.1145, 0.0133, om).at(t1).L - 0.525 + 0.1145 * t1, 7e-3,
+                   0.0, 0.5e-3));
   EXPECT_TRUE(p.has_acceleration());
   EXPECT_FALSE(kin::perturbed(L0, v, 0.0, om).has_acceleration());
   EXPECT_FALSE(kin::perturbed(L0, v, eps, 0.0).has_acceleration());
