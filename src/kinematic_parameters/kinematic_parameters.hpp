@@ -95,10 +95,12 @@ private:
 [[nodiscard]] AxialProfile perturbed(double L0, double v, double epsilon, double omega);
 
 /// The first time t in [t_begin, t_end] with L(t) ≤ 0, or nullopt when L > 0 on the whole
-/// interval. The interval is split at the extrema of L (exact roots for the polynomial), so a
-/// zero between any two sample points cannot be missed; a crossing is refined by TOMS 748 to
-/// a bracket of relative width ≤ 2⁻⁵⁰ and the end with L ≤ 0 is returned; a local minimum
-/// that touches zero to within the round-off of evaluating L is returned as the touching point.
+/// interval. Polynomial: the exact smallest root (cancellation-free quadratic formula), so
+/// |L(t)| is within round-off. Other profiles: the interval is split at the exact extrema of L,
+/// so a zero between any two sample points cannot be missed; a crossing is refined by TOMS 748
+/// to a bracket of width ≤ 1e-14·max(|t|, t_end − t_begin) and the end with L ≤ 0 is returned.
+/// A local minimum that touches zero to within the round-off of evaluating L is returned as the
+/// touching point.
 /// Pre: t_begin, t_end finite, t_begin ≤ t_end; t_begin > 0 for the parabolic profile.
 [[nodiscard]] std::optional<double> first_nonpositive_length(const AxialProfile& profile,
                                                              double t_begin, double t_end);
