@@ -1,1 +1,2 @@
-flexb_module(NAME dynamic_equations USES linear_algebra contracts)
+flexb_module(NAME dynamic_equations SOURCES beam_system.cpp
+             USES data_base element_matrices rayleigh_damping linear_solvers linear_algebra contracts)

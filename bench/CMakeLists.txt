@@ -1,0 +1,4 @@
+# Google Benchmark programs (release preset). Each BENCHMARK is traced to an NFR requirement.
+add_executable(bench_element bench_element.cpp)
+target_link_libraries(bench_element PRIVATE flexb_dynamic_equations flexb_data_base
+                      flexb_element_matrices benchmark::benchmark_main flexb_warnings)

@@ -1,0 +1,179 @@
+// Module: dynamic equations — assembly of the planar beam's system equations.
+#include "dynamic_equations/beam_system.hpp"
+
+#include "contracts/contracts.hpp"
+#include "element_matrices/element_matrices.hpp"
+#include "rayleigh_damping/rayleigh_damping.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace flexb::dyn {
+
+namespace {
+
+void zero(la::Matrix& a, const la::Index n) {
+  a.resize(n, n);  // no reallocation when the size is unchanged
+  a.setZero();
+}
+
+/// The Rayleigh coefficients of the model at length L (4.2), (5.13).
+FormedTerms damping_coefficients(const db::Model& model, const double L) {
+  FormedTerms f;
+  f.damping = true;
+  const ModalResult modes = natural_frequencies(model, L);
+  f.status = modes.status;
+  if (modes.status != la::Status::success || modes.omega.size() < 2) {
+    f.status = la::Status::numerical_issue;
+    return f;
+  }
+  const double w1 = modes.omega(0);
+  const double w2 = modes.omega(1);
+  const db::DampingSpec& d = model.spec().damping;
+  damp::DampingRatios xi{d.xi1, d.xi2};
+  if (d.kind == db::DampingKind::yuh_young) {
+    xi = damp::yuh_young_ratios(L, w1, w2);
+  }
+  const damp::RayleighCoefficients c = damp::rayleigh_coefficients(xi.xi1, xi.xi2, w1, w2);
+  f.alpha_c = c.alpha;
+  f.beta_c = c.beta;
+  return f;
+}
+
+}  // namespace
+
+ModalResult natural_frequencies(const db::Model& model, const double L) {
+  require(std::isfinite(L) && L > 0.0, "natural_frequencies", "L", L, "a finite value > 0 m");
+  const la::Index n = model.n_dofs();
+  la::Matrix M = la::zeros(n, n);
+  la::Matrix K = la::zeros(n, n);
+  const db::AxialState stationary{L, 0.0, 0.0};
+  elem::ElementMatrices em;
+  for (int e = 0; e < model.n_elements(); ++e) {
+    const db::Element& el = model.elements()[static_cast<std::size_t>(e)];
+    std::array<la::Index, 4> dofs{};
+    for (std::size_t j = 0; j < 4; ++j) {
+      dofs[j] = model.free_dof(el.dofs[j]);
+    }
+    elem::element_matrices(model.kinematics(e, stationary), model.properties(e),
+                           model.terms(e, 0.0), em);
+    la::scatter_add(M, em.m, dofs);
+    la::scatter_add(K, em.k, dofs);
+  }
+  const la::SymmetricEigenResult eig = la::symmetric_generalized_eigen(K, M);
+  ModalResult r;
+  r.status = eig.status;
+  if (eig.status != la::Status::success) {
+    return r;
+  }
+  if (eig.eigenvalues.size() > 0 && eig.eigenvalues(0) < 0.0) {
+    r.status = la::Status::numerical_issue;
+    return r;
+  }
+  r.omega = eig.eigenvalues.cwiseSqrt();
+  r.modes = eig.eigenvectors;
+  return r;
+}
+
+BeamSystem::BeamSystem(db::Model model) : model_(std::move(model)) {
+  free_dofs_.reserve(static_cast<std::size_t>(model_.n_elements()));
+  for (const db::Element& el : model_.elements()) {
+    std::array<la::Index, 4> dofs{};
+    for (std::size_t j = 0; j < 4; ++j) {
+      dofs[j] = model_.free_dof(el.dofs[j]);
+    }
+    free_dofs_.push_back(dofs);
+  }
+}
+
+void BeamSystem::matrices(const double t, SystemMatrices& out) const {
+  const FormedTerms f = assemble(model_.axial_state(t), out);
+  if (f.status != la::Status::success) {
+    throw std::runtime_error("BeamSystem::matrices: the eigen-solve for the Rayleigh damping "
+                             "failed at t = " + format_value(t) + " (" +
+                             std::string(la::to_string(f.status)) + ")");
+  }
+}
+
+FormedTerms BeamSystem::assemble(const db::AxialState& s, SystemMatrices& out) const {
+  return assemble_impl(s, true, &out, nullptr);
+}
+
+FormedTerms BeamSystem::assemble_unconstrained(const db::AxialState& s,
+                                               SystemMatrices& out) const {
+  return assemble_impl(s, false, &out, nullptr);
+}
+
+FormedTerms BeamSystem::assemble_parts(const db::AxialState& s, const bool constrained,
+                                       SystemParts& out) const {
+  return assemble_impl(s, constrained, nullptr, &out);
+}
+
+FormedTerms BeamSystem::assemble_impl(const db::AxialState& s, const bool constrained,
+                                      SystemMatrices* sys, SystemParts* parts) const {
+  require_finite("BeamSystem::assemble", "L", s.L);
+  require_finite("BeamSystem::assemble", "L_dot", s.L_dot);
+  require_finite("BeamSystem::assemble", "L_ddot", s.L_ddot);
+  const la::Index n = constrained ? model_.n_dofs() : model_.n_unconstrained_dofs();
+  if (sys != nullptr) {
+    zero(sys->M, n);
+    zero(sys->C, n);
+    zero(sys->K, n);
+    sys->F.resize(n);
+    sys->F.setZero();
+  }
+  if (parts != nullptr) {
+    for (la::Matrix* a : {&parts->M, &parts->K, &parts->K1, &parts->K2, &parts->C2,
+                          &parts->M_dot, &parts->C2_dot, &parts->C_p}) {
+      zero(*a, n);
+    }
+  }
+
+  FormedTerms formed;
+  if (model_.effects().physical_damping) {
+    formed = damping_coefficients(model_, s.L);
+    if (formed.status != la::Status::success) {
+      return formed;
+    }
+  }
+
+  elem::ElementMatrices em;
+  for (int e = 0; e < model_.n_elements(); ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    const std::array<la::Index, 4>& dofs =
+        constrained ? free_dofs_[ue] : model_.elements()[ue].dofs;
+    const elem::ElementTerms terms = model_.terms(e, s.L_ddot);
+    elem::element_matrices(model_.kinematics(e, s), model_.properties(e), terms, em);
+    ++formed.elements;
+    formed.k2_elements += terms.axial_load ? 1 : 0;
+    formed.tip_mass_elements +=
+        (terms.tip_mass_at_right_node || (terms.axial_load && terms.tip_mass > 0.0)) ? 1 : 0;
+    if (sys != nullptr) {
+      la::scatter_add(sys->M, em.m, dofs);
+      la::scatter_add(sys->C, em.c_eq, dofs);
+      la::scatter_add(sys->K, em.k_eq, dofs);
+      if (formed.damping) {
+        // C_p = α_c M + β_c K, element by element (4.2).
+        la::Matrix4 cp = formed.alpha_c * em.m + formed.beta_c * em.k;
+        la::scatter_add(sys->C, cp, dofs);
+      }
+    }
+    if (parts != nullptr) {
+      la::scatter_add(parts->M, em.m, dofs);
+      la::scatter_add(parts->K, em.k, dofs);
+      la::scatter_add(parts->K1, em.k1, dofs);
+      la::scatter_add(parts->K2, em.k2, dofs);
+      la::scatter_add(parts->C2, em.c2, dofs);
+      la::scatter_add(parts->M_dot, em.m_dot, dofs);
+      la::scatter_add(parts->C2_dot, em.c2_dot, dofs);
+    }
+  }
+  if (parts != nullptr && formed.damping) {
+    parts->C_p = formed.alpha_c * parts->M + formed.beta_c * parts->K;
+  }
+  return formed;
+}
+
+}  // namespace flexb::dyn

@@ -1,0 +1,87 @@
+// Module: dynamic equations — the planar beam's system equations (3.32), (4.1).
+// Secret: how the element matrices are assembled into the system matrices M, C_eq, K_eq at an
+// instant, which terms are formed for the model's effects, and how the constrained DOFs are
+// removed.
+//
+//   M Ÿ + C_eq Ẏ + K_eq Y = F,   C_eq = Ṁ + C2 − C2ᵀ (+ C_p),   K_eq = K + Ċ2 − K1 − K2,
+//   F = 0 (no transverse loads yet).
+// Only the terms of the model's effects are formed: K2 only for the axial_load effect where
+// L̈ ≠ 0; m̂ only for the tip_mass effect; C_p only for physical_damping. assemble() returns
+// which terms it formed (FormedTerms), so a test can check it through the model.
+#pragma once
+
+#include "data_base/data_base.hpp"
+#include "dynamic_equations/system.hpp"
+#include "linear_algebra/linear_algebra.hpp"
+#include "linear_solvers/linear_solvers.hpp"
+
+#include <array>
+#include <vector>
+
+namespace flexb::dyn {
+
+/// What one assembly formed.
+struct FormedTerms {
+  int elements = 0;           ///< elements evaluated (m, k, k1, c2, ṁ, ċ2 for each)
+  int k2_elements = 0;        ///< elements whose k2 was formed
+  int tip_mass_elements = 0;  ///< elements that received m̂ (in m(2,2) or in k2)
+  bool damping = false;       ///< C_p was formed
+  la::Status status = la::Status::success;  ///< of the eigen-solve behind C_p (if formed)
+  double alpha_c = 0.0;       ///< α_c used (1/s), 0 without damping
+  double beta_c = 0.0;        ///< β_c used (s), 0 without damping
+};
+
+/// The assembled parts of the system equations (each n×n), for invariants and checks.
+struct SystemParts {
+  la::Matrix M;       ///< Σ m (with m̂)
+  la::Matrix K;       ///< Σ k (structural stiffness)
+  la::Matrix K1;      ///< Σ k1
+  la::Matrix K2;      ///< Σ k2 (zero unless formed)
+  la::Matrix C2;      ///< Σ c2
+  la::Matrix M_dot;   ///< Σ ṁ
+  la::Matrix C2_dot;  ///< Σ ċ2
+  la::Matrix C_p;     ///< α_c M + β_c K (zero unless formed)
+};
+
+/// Natural frequencies of the stationary beam (K φ = ω² M φ, L̇ = L̈ = 0, constrained DOFs
+/// removed, tip mass included when the effect is on).
+struct ModalResult {
+  la::Status status = la::Status::numerical_issue;
+  la::Vector omega;   ///< rad/s, ascending
+  la::Matrix modes;   ///< columns φ_i over the free DOFs, M-orthonormal
+};
+
+/// The natural frequencies of model at protruding length L (m). Pre: L finite > 0 and every
+/// element length > 0 at L (InvalidArgument). status numerical_issue when M is not positive
+/// definite or an eigenvalue is negative.
+[[nodiscard]] ModalResult natural_frequencies(const db::Model& model, double L);
+
+/// The planar beam of a Model as a SecondOrderSystem.
+class BeamSystem final : public SecondOrderSystem {
+public:
+  explicit BeamSystem(db::Model model);
+
+  [[nodiscard]] const db::Model& model() const noexcept { return model_; }
+  /// Free DOFs (constrained removed).
+  [[nodiscard]] la::Index n_dofs() const override { return model_.n_dofs(); }
+  /// M, C_eq (+C_p), K_eq, F at t (axial state from the model's motion). Pre: the model has
+  /// a motion (InvalidArgument). Throws std::runtime_error if the eigen-solve behind C_p fails
+  /// (impossible for a valid model: M is positive definite).
+  void matrices(double t, SystemMatrices& out) const override;
+
+  /// As matrices(), at a given axial state (frozen instant), over the free DOFs.
+  FormedTerms assemble(const db::AxialState& s, SystemMatrices& out) const;
+  /// The same over all 2·n_nodes unconstrained DOFs (rows of constrained DOFs kept, e.g.
+  /// the root row for the transverse momentum balance (4.7)). C_p uses the free model's ω1, ω2.
+  FormedTerms assemble_unconstrained(const db::AxialState& s, SystemMatrices& out) const;
+  /// The individual assembled matrices, over the free (constrained = true) or all DOFs.
+  FormedTerms assemble_parts(const db::AxialState& s, bool constrained, SystemParts& out) const;
+
+private:
+  FormedTerms assemble_impl(const db::AxialState& s, bool constrained, SystemMatrices* sys,
+                            SystemParts* parts) const;
+  db::Model model_;
+  std::vector<std::array<la::Index, 4>> free_dofs_;  // per element, −1 = constrained
+};
+
+}  // namespace flexb::dyn

@@ -1,0 +1,1 @@
+flexb_test(NAME test_element_matrices SOURCES test_element_matrices.cpp USES element_matrices linear_solvers)

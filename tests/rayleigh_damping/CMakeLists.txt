@@ -1,0 +1,1 @@
+flexb_test(NAME test_rayleigh_damping SOURCES test_rayleigh_damping.cpp USES rayleigh_damping)

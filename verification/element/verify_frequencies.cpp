@@ -1,0 +1,150 @@
+// Verification: natural frequencies of the stationary beam (K φ = ω² M φ) against exact values.
+//
+// Expected values and how they were derived:
+// - Cantilever: ω_n = (β_nL)²√(EI/ρA)/L² with β_nL = 1.875104069, 4.694091133, 7.854757438,
+//   10.99554073, the roots of 1 + cos βL cosh βL = 0 (published to 10 digits, issue 3).
+// - Cantilever with a tip mass m̂ = μ ρA L: the first root of
+//   (1 + cos βL cosh βL) + μ βL (cos βL sinh βL − sin βL cosh βL) = 0, found here by TOMS 748.
+// - Clamped–pinned β₁L = 3.926602, clamped–clamped β₁L = 4.730041 (7 digits, issue 3).
+// Discretisation: the Hermite cubic element with consistent mass has an eigenvalue error
+// O(h^{2(p+1−m)}) = O(h⁴) for p = 3 (cubic), m = 2 (bending): the frequency error falls as h⁴,
+// so the observed order under 4 → 8 → 16 elements must be 4 (± 0.2 pre-asymptotic slack).
+#include "data_base/data_base.hpp"
+#include "dynamic_equations/beam_system.hpp"
+#include "flexb_test_support.hpp"
+#include "verification_catalogue/check.hpp"
+
+#include <boost/math/tools/roots.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+using flexb::testing::near;
+using flexb::testing::observed_order;
+using flexb::testing::relative_error;
+
+constexpr double kRhoA = 0.0183;       // kg/m (an aluminium strip; any value: ω scales out)
+constexpr double kEI = 5.345 * kRhoA;  // N m²: EI/ρA = 5.345 m⁴/s² (DESIGN.md)
+constexpr double kL = 1.0;             // m
+
+constexpr std::array<double, 4> kBetaL{1.875104069, 4.694091133, 7.854757438, 10.99554073};
+
+double exact_omega(const double beta_L, const double L) {
+  return beta_L * beta_L * std::sqrt(kEI / kRhoA) / (L * L);
+}
+
+flexb::la::Vector frequencies(const int n, const double L, const flexb::db::TipSupport tip,
+                              const double tip_mass) {
+  flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(n, kRhoA, kEI);
+  spec.tip = tip;
+  spec.tip_mass = tip_mass;
+  spec.effects = flexb::db::implied_effects(spec);
+  const flexb::dyn::ModalResult r = flexb::dyn::natural_frequencies(flexb::db::Model(spec), L);
+  EXPECT_EQ(r.status, flexb::la::Status::success);
+  return r.omega;
+}
+
+/// First root βL of the exact frequency equation of a cantilever with tip mass μ ρA L.
+double tip_mass_beta_L(const double mu) {
+  const auto f = [mu](const double b) {
+    return 1.0 + std::cos(b) * std::cosh(b) +
+           mu * b * (std::cos(b) * std::sinh(b) - std::sin(b) * std::cosh(b));
+  };
+  std::uintmax_t iterations = 100;
+  const auto r = boost::math::tools::toms748_solve(
+      f, 0.3, kBetaL[0] + 1e-9, boost::math::tools::eps_tolerance<double>(52), iterations);
+  return 0.5 * (r.first + r.second);
+}
+
+}  // namespace
+
+// Cantilever, 10 elements: ω1 within 1e-6, ω2 within 5e-5, ω4 within 1.5e-3 relative (the
+// issue's bounds; they are the O(h⁴) discretisation error of each mode at h = L/10 with
+// margin). Checked at two lengths (ω scales as 1/L², so both must hold).
+// @req R-MODES-1 R-MODES-2
+TEST(ElementFrequencies, CantileverTenElementsMatchExactFrequencies) {
+  for (const double L : {kL, 2.5}) {
+    const flexb::la::Vector w = frequencies(10, L, flexb::db::TipSupport::free, 0.0);
+    ASSERT_EQ(w.size(), 20);
+    EXPECT_TRUE(near(w(0), exact_omega(kBetaL[0], L), 1e-6));
+    EXPECT_TRUE(near(w(1), exact_omega(kBetaL[1], L), 5e-5));
+    EXPECT_TRUE(near(w(3), exact_omega(kBetaL[3], L), 1.5e-3));
+    // The FE frequencies are upper bounds (consistent mass, conforming element: Rayleigh–Ritz).
+    for (std::size_t i = 0; i < kBetaL.size(); ++i) {
+      EXPECT_GT(w(static_cast<flexb::la::Index>(i)), exact_omega(kBetaL[i], L));
+    }
+  }
+}
+
+// Observed order of the frequency error under 4 → 8 → 16 elements: 4 ± 0.2 (theory above).
+// Modes 1 and 2 (mode 4 is not yet asymptotic on 4 elements, 8 DOFs). The finest errors
+// (≈1e-8 for ω1 at 16 elements) are far above round-off (1e-13), so the order is meaningful.
+// @req R-MODES-3
+TEST(ElementFrequencies, FrequencyErrorConvergesWithOrderFour) {
+  std::array<std::array<double, 3>, 2> err{};
+  const std::array<int, 3> ns{4, 8, 16};
+  for (std::size_t k = 0; k < ns.size(); ++k) {
+    const flexb::la::Vector w = frequencies(ns[k], kL, flexb::db::TipSupport::free, 0.0);
+    for (std::size_t mode = 0; mode < 2; ++mode) {
+      err[mode][k] =
+          relative_error(w(static_cast<flexb::la::Index>(mode)), exact_omega(kBetaL[mode], kL));
+    }
+  }
+  for (std::size_t mode = 0; mode < 2; ++mode) {
+    for (std::size_t k = 0; k + 1 < ns.size(); ++k) {
+      const double p = observed_order(err[mode][k], err[mode][k + 1], 2.0);
+      EXPECT_NEAR(p, 4.0, 0.2) << "mode " << mode + 1 << ", " << ns[k] << " -> " << ns[k + 1];
+    }
+  }
+}
+
+// Cantilever with a tip mass of 10 % and 50 % of the beam's mass: ω1 against the root of the
+// exact frequency equation. Tolerance 1e-6 relative: the O(h⁴) discretisation error of ω1
+// with 10 elements, the same bound as the bare cantilever's (the tip mass lowers the
+// curvature of mode 1, not its smoothness).
+// @req R-MODES-4 R-MODEL-3
+TEST(ElementFrequencies, TipMassFirstFrequencyMatchesExactFrequencyEquation) {
+  for (const double mu : {0.1, 0.5}) {
+    const double beta_L = tip_mass_beta_L(mu);
+    const flexb::la::Vector w = frequencies(10, kL, flexb::db::TipSupport::free, mu * kRhoA * kL);
+    EXPECT_TRUE(near(w(0), exact_omega(beta_L, kL), 1e-6)) << "mu = " << mu;
+    EXPECT_LT(w(0), exact_omega(kBetaL[0], kL));  // a tip mass lowers ω1
+  }
+}
+
+// Tip supports: ω1 against β₁L = 3.926602 (clamped–pinned) and 4.730041 (clamped–clamped)
+// with 10 elements within 5e-5 relative (the issue's bound; the published 7 digits add
+// at most 2·0.5e-6/3.9 = 2.6e-7 to ω ∝ (βL)²).
+// @req R-MODES-5 R-MODEL-2
+TEST(ElementFrequencies, PinnedAndClampedTipFirstFrequency) {
+  const flexb::la::Vector wp = frequencies(10, kL, flexb::db::TipSupport::pinned, 0.0);
+  const flexb::la::Vector wc = frequencies(10, kL, flexb::db::TipSupport::clamped, 0.0);
+  EXPECT_EQ(wp.size(), 19);  // root clamped (2 DOFs) and the tip's y removed
+  EXPECT_EQ(wc.size(), 18);
+  EXPECT_TRUE(near(wp(0), exact_omega(3.926602, kL), 5e-5));
+  EXPECT_TRUE(near(wc(0), exact_omega(4.730041, kL), 5e-5));
+}
+
+// The chapter 3 verification catalogue (what `flexb verify` prints) passes every check, with
+// unique ids, a requirement, a source and a tolerance reason each.
+// @req R-MODES-6
+TEST(ElementFrequencies, Chapter3CatalogueChecksAllPass) {
+  const std::vector<flexb::verify::Check> checks = flexb::verify::chapter3_checks();
+  EXPECT_GE(checks.size(), 11U);
+  std::set<std::string> ids;
+  for (const flexb::verify::Check& c : checks) {
+    EXPECT_EQ(c.verdict, flexb::verify::Verdict::pass)
+        << c.id << ": published " << c.published << ", computed " << c.computed << ", tol "
+        << c.tolerance;
+    EXPECT_TRUE(ids.insert(c.id).second) << c.id;
+    EXPECT_FALSE(c.requirement.empty());
+    EXPECT_FALSE(c.tolerance_reason.empty());
+    EXPECT_FALSE(c.source.empty());
+  }
+}

@@ -1,0 +1,119 @@
+// Verification: the static tip load (exact for the cubic element), and the assembled time
+// derivatives Ṁ, Ċ2 along each axial profile of SCENES.md against central differences of
+// the assembled M and C2.
+#include "data_base/data_base.hpp"
+#include "dynamic_equations/beam_system.hpp"
+#include "flexb_test_support.hpp"
+#include "linear_solvers/linear_solvers.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace {
+
+using flexb::db::AxialState;
+using flexb::testing::near;
+
+constexpr double kRhoA = 0.0183;
+constexpr double kEI = 5.345 * kRhoA;
+
+}  // namespace
+
+// Static tip load P on a cantilever: the exact deflection is a cubic in X, which the Hermite
+// cubics reproduce exactly, so the tip deflection is P L³/(3EI) with any element count.
+// Tolerance: round-off of an LU solve of a matrix of condition ~ (n L/l)⁴ ≤ 1e7 (kSolverRoundOff
+// relative is 100× above it).
+// @req R-ASSY-1 R-MODEL-1
+TEST(ElementStatic, TipLoadDeflectionIsExactForAnyElementCount) {
+  const double L = 1.3;
+  const double P = 0.02;  // N
+  for (const int n : {1, 2, 3, 7, 12}) {
+    flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(n, kRhoA, kEI);
+    const flexb::dyn::BeamSystem sys{flexb::db::Model(spec)};
+    flexb::dyn::SystemMatrices out;
+    (void)sys.assemble(AxialState{L, 0.0, 0.0}, out);
+    flexb::la::Vector f = flexb::la::zeros(sys.n_dofs());
+    const flexb::la::Index tip_y = sys.model().free_dof(sys.model().node_dof(sys.model().tip_node(), 0));
+    f(tip_y) = P;
+    const flexb::la::LuSolver lu(out.K);
+    ASSERT_EQ(lu.status(), flexb::la::Status::success);
+    const flexb::la::Vector u = lu.solve(f);
+    EXPECT_TRUE(near(u(tip_y), P * L * L * L / (3.0 * kEI), flexb::testing::kSolverRoundOff))
+        << n << " elements";
+    // and the tip slope P L²/(2EI)
+    EXPECT_TRUE(near(u(tip_y + 1), P * L * L / (2.0 * kEI), flexb::testing::kSolverRoundOff));
+  }
+}
+
+namespace {
+
+struct Profile {
+  std::string name;
+  flexb::db::AxialMotion motion;
+  double t;  // instant checked (L̇ ≠ 0 and L̈ ≠ 0 there)
+};
+
+/// The axial profiles of SCENES.md, in closed form (L, L̇, L̈).
+std::vector<Profile> profiles() {
+  const double pi = std::numbers::pi;
+  std::vector<Profile> p;
+  p.push_back({"polynomial (4.3)", [](const double t) {
+                 return AxialState{0.44 + 0.008 * t + 0.5 * 0.015 * t * t, 0.008 + 0.015 * t, 0.015};
+               }, 0.8});
+  p.push_back({"smooth-ramp (4.4)", [pi](const double t) {
+                 const double L0 = 0.35, c = 0.7, tau = 1.2, w = 2.0 * pi / tau;
+                 return AxialState{L0 + c / tau * (t - std::sin(w * t) / w),
+                                   c / tau * (1.0 - std::cos(w * t)), c / tau * w * std::sin(w * t)};
+               }, 0.4});
+  p.push_back({"parabolic (4.8)", [](const double t) {
+                 const double eta = 2.0;
+                 return AxialState{eta * std::sqrt(t), 0.5 * eta / std::sqrt(t),
+                                   -0.25 * eta / (t * std::sqrt(t))};
+               }, 0.3});
+  p.push_back({"perturbed (4.16)", [](const double t) {
+                 const double L0 = 0.5, v = -0.05, eps = 0.1, w = 9.0;
+                 return AxialState{L0 * (1.0 + eps * std::sin(w * t)) + v * t,
+                                   L0 * eps * w * std::cos(w * t) + v,
+                                   -L0 * eps * w * w * std::sin(w * t)};
+               }, 0.15});
+  return p;
+}
+
+double max_abs(const flexb::la::Matrix& a) { return a.cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+// Along every profile, a root-force model with a tip mass and a pinned tip (all effects that
+// enter M and C2), assembled at t ± h: (M(t+h) − M(t−h))/2h = Ṁ(t) and likewise Ċ2, over the
+// free and over all DOFs. h = 1e-5 s: truncation h²/6·|M'''| relative to |M|/T³ with the
+// profiles' time scales T ≥ 0.1 s is ≤ 2e-6·... ≈ 1e-7; round-off ε|M|/h ≈ 2e-11. Bound 1e-6
+// relative to max(|Ṁ|, |M|/1 s): a missing chain-rule term (O(1) relative) fails it.
+// @req R-ASSY-2
+TEST(ElementAssembly, AssembledTimeDerivativesAgreeWithCentralDifferences) {
+  for (const Profile& prof : profiles()) {
+    flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(5, kRhoA, kEI);
+    spec.cause = flexb::db::Cause::root_force;
+    spec.tip = flexb::db::TipSupport::pinned;
+    spec.tip_mass = 0.1 * kRhoA * prof.motion(prof.t).L;
+    spec.motion = prof.motion;
+    spec.effects = flexb::db::implied_effects(spec);
+    const flexb::dyn::BeamSystem sys{flexb::db::Model(spec)};
+    const double h = 1e-5;
+    for (const bool constrained : {true, false}) {
+      flexb::dyn::SystemParts p0;
+      flexb::dyn::SystemParts pp;
+      flexb::dyn::SystemParts pm;
+      (void)sys.assemble_parts(prof.motion(prof.t), constrained, p0);
+      (void)sys.assemble_parts(prof.motion(prof.t + h), constrained, pp);
+      (void)sys.assemble_parts(prof.motion(prof.t - h), constrained, pm);
+      const flexb::la::Matrix md = (pp.M - pm.M) / (2.0 * h);
+      const flexb::la::Matrix cd = (pp.C2 - pm.C2) / (2.0 * h);
+      EXPECT_LE(max_abs(md - p0.M_dot), 1e-6 * std::max(max_abs(p0.M_dot), max_abs(p0.M)))
+          << prof.name;
+      EXPECT_LE(max_abs(cd - p0.C2_dot), 1e-6 * std::max(max_abs(p0.C2_dot), max_abs(p0.C2)))
+          << prof.name;
+    }
+  }
+}
