@@ -124,7 +124,7 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
     require(node >= 0 && node < n_nodes_, kWhere, "constraint node", node,
             "a node index in [0, n_nodes)");
     require(dof == 0 || dof == 1, kWhere, "constraint dof", dof, "0 (y) or 1 (theta)");
-    fixed[static_cast<std::size_t>(2 * node + dof)] = true;
+    fixed[2 * static_cast<std::size_t>(node) + static_cast<std::size_t>(dof)] = true;
   };
   if (spec_.root_clamped) {
     fix(spec_.root_node, 0);  // Y = 0 at the root   (2.10)
@@ -206,8 +206,8 @@ elem::ElementTerms Model::terms(const int element, const double L_ddot) const {
 }
 
 AxialState Model::axial_state(const double t) const {
-  require(has_motion(), "Model::axial_state", "t", t, "a model with an axial motion");
-  return spec_.motion(t);
+  require(has_motion(), "Model::axial_state", "t", t, "a model with an axial profile");
+  return spec_.profile->at(t);
 }
 
 }  // namespace flexb::db

@@ -19,25 +19,29 @@
 #pragma once
 
 #include "element_matrices/element_matrices.hpp"
+#include "kinematic_parameters/kinematic_parameters.hpp"
 #include "linear_algebra/linear_algebra.hpp"
 
 #include <array>
-#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace flexb::db {
 
-/// The axial state of the beam at an instant: L in m, L̇ in m/s, L̈ in m/s².
+/// The axial state of the beam at an instant: L in m, L̇ in m/s, L̈ in m/s² (the matrices do
+/// not use L⃛). Converts implicitly from kin::AxialState (profile.at(t)).
 struct AxialState {
   double L = 0.0;
   double L_dot = 0.0;
   double L_ddot = 0.0;
-};
 
-/// L(t), L̇(t), L̈(t) of a prescribed axial profile (t in s). An adapter from
-/// kin::AxialProfile is provided by the caller (a lambda over the profile).
-using AxialMotion = std::function<AxialState(double t)>;
+  constexpr AxialState() = default;
+  constexpr AxialState(const double L_, const double L_dot_, const double L_ddot_)
+      : L(L_), L_dot(L_dot_), L_ddot(L_ddot_) {}
+  // NOLINTNEXTLINE(google-explicit-constructor,hicpp-explicit-conversions): a widening view
+  constexpr AxialState(const kin::AxialState& s) : L(s.L), L_dot(s.L_dot), L_ddot(s.L_ddot) {}
+};
 
 /// The cause of the axial motion (Sec. 2.1, Eq. 2.7).
 enum class Cause {
@@ -106,7 +110,7 @@ struct ModelSpec {
   DampingSpec damping;
   std::vector<DofConstraint> extra_constraints;  ///< e.g. envelope supports (Sec. 4.3)
   Effects effects;
-  AxialMotion motion;           ///< may be empty for frozen-instant use
+  std::optional<kin::AxialProfile> profile;  ///< L(t); empty for frozen-instant use
 };
 
 /// The spec of a beam of n equal variable-domain elements protruding from a rigid wall
@@ -165,9 +169,10 @@ public:
   /// The terms element e forms at L̈ (k2 only for the axial_load effect in a region carrying
   /// axial load and L̈ ≠ 0; m̂ only for the tip_mass effect).
   [[nodiscard]] elem::ElementTerms terms(int element, double L_ddot) const;
-  /// The axial state at t. Pre: the spec has a motion (InvalidArgument otherwise).
+  /// The axial state at t (the profile's L, L̇, L̈, L⃛). Pre: the spec has a profile, and t is
+  /// in its domain (InvalidArgument otherwise, from the profile).
   [[nodiscard]] AxialState axial_state(double t) const;
-  [[nodiscard]] bool has_motion() const noexcept { return static_cast<bool>(spec_.motion); }
+  [[nodiscard]] bool has_motion() const noexcept { return spec_.profile.has_value(); }
 
 private:
   ModelSpec spec_;

@@ -264,5 +264,5 @@ TEST(DataBase, RejectsInvalidSpecs) {
   EXPECT_TRUE(throws_with<InvalidArgument>([&] { (void)m.free_dof(8); }, "unconstrained_dof = 8"));
   EXPECT_TRUE(throws_with<InvalidArgument>([&] { (void)m.node_dof(4, 0); }, "node = 4"));
   EXPECT_TRUE(throws_with<InvalidArgument>([&] { (void)m.node_dof(1, 3); }, "dof = 3"));
-  EXPECT_TRUE(throws_with<InvalidArgument>([&] { (void)m.axial_state(0.0); }, "axial motion"));
+  EXPECT_TRUE(throws_with<InvalidArgument>([&] { (void)m.axial_state(0.0); }, "axial profile"));
 }

@@ -245,7 +245,7 @@ TEST(DynamicEquations, RayleighDampingReproducesTheModalRatios) {
 // @req R-ASSY-8 R-MODEL-5
 TEST(DynamicEquations, MatricesAtTimeUseTheModelsMotion) {
   ModelSpec spec = spec_with(3, Cause::root_force, 0.005, TipSupport::free);
-  spec.motion = [](const double t) { return AxialState{1.0 + 0.1 * t * t, 0.2 * t, 0.2}; };
+  spec.profile = flexb::kin::polynomial(1.0, 0.0, 0.2);  // L = 1 + 0.1 t²
   const BeamSystem sys{flexb::db::Model(spec)};
   const flexb::dyn::SecondOrderSystem& view = sys;
   EXPECT_EQ(view.n_dofs(), 6);

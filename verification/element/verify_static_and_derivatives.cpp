@@ -7,7 +7,6 @@
 #include "linear_solvers/linear_solvers.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -50,35 +49,16 @@ TEST(ElementStatic, TipLoadDeflectionIsExactForAnyElementCount) {
 namespace {
 
 struct Profile {
-  std::string name;
-  flexb::db::AxialMotion motion;
+  flexb::kin::AxialProfile profile;
   double t;  // instant checked (L̇ ≠ 0 and L̈ ≠ 0 there)
 };
 
-/// The axial profiles of SCENES.md, in closed form (L, L̇, L̈).
+/// The axial profiles of SCENES.md (kinematic parameters), at instants with L̇, L̈ ≠ 0.
 std::vector<Profile> profiles() {
-  const double pi = std::numbers::pi;
-  std::vector<Profile> p;
-  p.push_back({"polynomial (4.3)", [](const double t) {
-                 return AxialState{0.44 + 0.008 * t + 0.5 * 0.015 * t * t, 0.008 + 0.015 * t, 0.015};
-               }, 0.8});
-  p.push_back({"smooth-ramp (4.4)", [pi](const double t) {
-                 const double L0 = 0.35, c = 0.7, tau = 1.2, w = 2.0 * pi / tau;
-                 return AxialState{L0 + c / tau * (t - std::sin(w * t) / w),
-                                   c / tau * (1.0 - std::cos(w * t)), c / tau * w * std::sin(w * t)};
-               }, 0.4});
-  p.push_back({"parabolic (4.8)", [](const double t) {
-                 const double eta = 2.0;
-                 return AxialState{eta * std::sqrt(t), 0.5 * eta / std::sqrt(t),
-                                   -0.25 * eta / (t * std::sqrt(t))};
-               }, 0.3});
-  p.push_back({"perturbed (4.16)", [](const double t) {
-                 const double L0 = 0.5, v = -0.05, eps = 0.1, w = 9.0;
-                 return AxialState{L0 * (1.0 + eps * std::sin(w * t)) + v * t,
-                                   L0 * eps * w * std::cos(w * t) + v,
-                                   -L0 * eps * w * w * std::sin(w * t)};
-               }, 0.15});
-  return p;
+  return {{flexb::kin::polynomial(0.44, 0.008, 0.015), 0.8},       // (4.3), test case 4
+          {flexb::kin::smooth_ramp(0.35, 0.7, 1.2, false), 0.4},  // (4.4), simulation 1
+          {flexb::kin::parabolic(2.0), 0.3},                      // (4.8)
+          {flexb::kin::perturbed(0.5, -0.05, 0.1, 9.0), 0.15}};   // (4.16)
 }
 
 double max_abs(const flexb::la::Matrix& a) { return a.cwiseAbs().maxCoeff(); }
@@ -96,8 +76,8 @@ TEST(ElementAssembly, AssembledTimeDerivativesAgreeWithCentralDifferences) {
     flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(5, kRhoA, kEI);
     spec.cause = flexb::db::Cause::root_force;
     spec.tip = flexb::db::TipSupport::pinned;
-    spec.tip_mass = 0.1 * kRhoA * prof.motion(prof.t).L;
-    spec.motion = prof.motion;
+    spec.tip_mass = 0.1 * kRhoA * prof.profile.at(prof.t).L;
+    spec.profile = prof.profile;
     spec.effects = flexb::db::implied_effects(spec);
     const flexb::dyn::BeamSystem sys{flexb::db::Model(spec)};
     const double h = 1e-5;
@@ -105,15 +85,15 @@ TEST(ElementAssembly, AssembledTimeDerivativesAgreeWithCentralDifferences) {
       flexb::dyn::SystemParts p0;
       flexb::dyn::SystemParts pp;
       flexb::dyn::SystemParts pm;
-      (void)sys.assemble_parts(prof.motion(prof.t), constrained, p0);
-      (void)sys.assemble_parts(prof.motion(prof.t + h), constrained, pp);
-      (void)sys.assemble_parts(prof.motion(prof.t - h), constrained, pm);
+      (void)sys.assemble_parts(prof.profile.at(prof.t), constrained, p0);
+      (void)sys.assemble_parts(prof.profile.at(prof.t + h), constrained, pp);
+      (void)sys.assemble_parts(prof.profile.at(prof.t - h), constrained, pm);
       const flexb::la::Matrix md = (pp.M - pm.M) / (2.0 * h);
       const flexb::la::Matrix cd = (pp.C2 - pm.C2) / (2.0 * h);
       EXPECT_LE(max_abs(md - p0.M_dot), 1e-6 * std::max(max_abs(p0.M_dot), max_abs(p0.M)))
-          << prof.name;
+          << prof.profile.name();
       EXPECT_LE(max_abs(cd - p0.C2_dot), 1e-6 * std::max(max_abs(p0.C2_dot), max_abs(p0.C2)))
-          << prof.name;
+          << prof.profile.name();
     }
   }
 }
