@@ -1,0 +1,61 @@
+#include "order_reduction/order_reduction.hpp"
+
+#include "contracts/contracts.hpp"
+
+#include <string>
+
+namespace flexb::red {
+namespace {
+
+void check_square(const char* where, const char* name, const la::Matrix& a, const la::Index n) {
+  require(a.rows() == n && a.cols() == n, where, std::string(name) + ".rows()",
+          static_cast<double>(a.rows()),
+          "a square matrix of the size of M (" + std::to_string(n) + "×" + std::to_string(n) +
+              "), got " + std::to_string(a.rows()) + "×" + std::to_string(a.cols()));
+  require(a.allFinite(), where, std::string(name) + " entries", la::max_abs(a),
+          "finite entries");
+}
+
+la::Index check_inputs(const char* where, const la::Matrix& M, const la::Matrix& C,
+                       const la::Matrix& K) {
+  const la::Index n = M.rows();
+  require(n >= 1, where, "M.rows()", static_cast<double>(n), "at least 1 DOF");
+  check_square(where, "M", M, n);
+  check_square(where, "C", C, n);
+  check_square(where, "K", K, n);
+  return n;
+}
+
+}  // namespace
+
+FirstOrderForm first_order_form(const la::Matrix& M, const la::Matrix& C, const la::Matrix& K) {
+  const la::Index n = check_inputs("first_order_form", M, C, K);
+  FirstOrderForm f{la::zeros(2 * n, 2 * n), la::zeros(2 * n, 2 * n)};
+  f.A.topRightCorner(n, n) = M;
+  f.A.bottomLeftCorner(n, n) = M;
+  f.A.bottomRightCorner(n, n) = C;
+  f.B.topLeftCorner(n, n) = -M;
+  f.B.bottomRightCorner(n, n) = K;
+  return f;
+}
+
+la::Status state_matrix(const la::Matrix& M, const la::Matrix& C, const la::Matrix& K,
+                        la::Matrix& d) {
+  const la::Index n = check_inputs("state_matrix", M, C, K);
+  const la::LuSolver lu(M);
+  if (lu.status() != la::Status::success) {
+    return la::Status::numerical_issue;
+  }
+  d.resize(2 * n, 2 * n);
+  d.topLeftCorner(n, n) = -lu.solve(C);
+  d.topRightCorner(n, n) = -lu.solve(K);
+  d.bottomLeftCorner(n, n) = la::identity(n);
+  d.bottomRightCorner(n, n).setZero();
+  return la::Status::success;
+}
+
+la::Status state_matrix(const dyn::SystemMatrices& system, la::Matrix& d) {
+  return state_matrix(system.M, system.C, system.K, d);
+}
+
+}  // namespace flexb::red

@@ -1,0 +1,819 @@
+#include "stability_analysis/stability_analysis.hpp"
+
+#include "contracts/contracts.hpp"
+#include "order_reduction/order_reduction.hpp"
+
+#include <boost/math/tools/toms748_solve.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+namespace flexb::stab {
+
+const char* to_string(const EventType type) {
+  switch (type) {
+    case EventType::divergence: return "divergence";
+    case EventType::coalescence: return "coalescence";
+    case EventType::hopf: return "hopf";
+  }
+  return "?";
+}
+
+const char* to_string(const PhasePortrait portrait) {
+  switch (portrait) {
+    case PhasePortrait::centre: return "centre";
+    case PhasePortrait::stable_focus: return "stable focus";
+    case PhasePortrait::unstable_focus: return "unstable focus";
+    case PhasePortrait::stable_node: return "stable node";
+    case PhasePortrait::unstable_node: return "unstable node";
+    case PhasePortrait::stable_inflected_node: return "stable inflected node";
+    case PhasePortrait::unstable_inflected_node: return "unstable inflected node";
+    case PhasePortrait::saddle: return "saddle";
+    case PhasePortrait::degenerate: return "degenerate";
+  }
+  return "?";
+}
+
+FrozenSpectrum frozen_eigenvalues(const dyn::SystemMatrices& system) {
+  FrozenSpectrum s;
+  la::Matrix d;
+  s.status = red::state_matrix(system, d);
+  if (s.status != la::Status::success) {
+    return s;
+  }
+  la::GeneralEigenResult r = la::general_eigen(d, false);
+  s.status = r.status;
+  s.eigenvalues = std::move(r.eigenvalues);
+  return s;
+}
+
+PhasePortrait classify(const la::Complex a, const la::Complex b, const double tol) {
+  require_non_negative("classify", "tol", tol);
+  const bool complex_pair = a.imag() != 0.0 || b.imag() != 0.0;
+  if (complex_pair) {
+    const double re = 0.5 * (a.real() + b.real());
+    if (std::abs(re) <= tol) {
+      return PhasePortrait::centre;
+    }
+    return re < 0.0 ? PhasePortrait::stable_focus : PhasePortrait::unstable_focus;
+  }
+  const double lo = std::min(a.real(), b.real());
+  const double hi = std::max(a.real(), b.real());
+  if (std::abs(lo) <= tol || std::abs(hi) <= tol) {
+    return PhasePortrait::degenerate;
+  }
+  if (lo < 0.0 && hi > 0.0) {
+    return PhasePortrait::saddle;
+  }
+  if (hi - lo <= tol) {
+    return hi < 0.0 ? PhasePortrait::stable_inflected_node : PhasePortrait::unstable_inflected_node;
+  }
+  return hi < 0.0 ? PhasePortrait::stable_node : PhasePortrait::unstable_node;
+}
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kClassifyTol = 1e-9;  // relative zero / coincidence test of classify_sides
+
+void check_tolerance(const char* where, const double tolerance) {
+  require(std::isfinite(tolerance) && tolerance > 0.0 && tolerance <= 1e-6, where, "tolerance",
+          tolerance, "a relative tolerance in (0, 1e-6]");
+}
+
+// Bits of agreement asked of toms748 for a relative tolerance.
+int tolerance_bits(const double tolerance) {
+  return std::min(52, 1 + static_cast<int>(std::ceil(-std::log2(tolerance))));
+}
+
+/// Evaluates the family at one U: the spectrum, the scaled determinant of K_eq and the
+/// eigenvalue noise level. Owns the work storage (no global state).
+class Evaluator {
+public:
+  explicit Evaluator(const FrozenFamily& family) : family_(family) {}
+
+  /// Fixes the Jacobi scaling S = diag(1/√|K_ii|) of det(S K S) at this U.
+  void set_scaling(const double U) {
+    family_(U, sys_);
+    scale_ = la::Vector::Ones(sys_.K.rows());
+    for (la::Index i = 0; i < scale_.size(); ++i) {
+      const double kii = std::abs(sys_.K(i, i));
+      if (kii > 0.0 && std::isfinite(kii)) {
+        scale_(i) = 1.0 / std::sqrt(kii);
+      }
+    }
+  }
+
+  /// The spectrum at U (status failure: message filled).
+  bool spectrum(const double U, la::ComplexVector& out, double& noise) {
+    family_(U, sys_);
+    if (red::state_matrix(sys_, d_) != la::Status::success) {
+      fail(U, "the mass matrix M is singular");
+      return false;
+    }
+    la::GeneralEigenResult r = la::general_eigen(d_, false);
+    if (r.status != la::Status::success) {
+      fail(U, "the eigen-solver did not converge");
+      return false;
+    }
+    out = std::move(r.eigenvalues);
+    // Absolute eigenvalue noise of a backward-stable solver: a small multiple of ε‖D‖.
+    noise = 64.0 * kEps * d_.norm();
+    return true;
+  }
+
+  /// det(S K_eq(U) S), S fixed by set_scaling().
+  double determinant(const double U) {
+    family_(U, sys_);
+    const la::Matrix scaled = scale_.asDiagonal() * sys_.K * scale_.asDiagonal();
+    return la::LuSolver(scaled).determinant();
+  }
+
+  [[nodiscard]] const std::string& message() const { return message_; }
+
+private:
+  void fail(const double U, const char* what) {
+    std::ostringstream s;
+    s << "stability analysis at U = " << U << ": " << what;
+    message_ = s.str();
+  }
+
+  const FrozenFamily& family_;
+  dyn::SystemMatrices sys_;
+  la::Matrix d_;
+  la::Vector scale_;
+  std::string message_;
+};
+
+/// Root of f on [a, b] with f(a), f(b) of opposite signs (toms748, Boost.Math).
+template <class F>
+double find_root(F&& f, double a, double b, double fa, double fb, const double tolerance) {
+  if (a > b) {
+    std::swap(a, b);
+    std::swap(fa, fb);
+  }
+  if (fa == 0.0) {
+    return a;
+  }
+  if (fb == 0.0) {
+    return b;
+  }
+  std::uintmax_t max_iter = 200;
+  const boost::math::tools::eps_tolerance<double> tol(tolerance_bits(tolerance));
+  const std::pair<double, double> r =
+      boost::math::tools::toms748_solve(f, a, b, fa, fb, tol, max_iter);
+  return 0.5 * (r.first + r.second);
+}
+
+/// Index of the value of `values` nearest to target, skipping `skip` (−1: none).
+la::Index nearest(const la::ComplexVector& values, const la::Complex target, const la::Index skip) {
+  la::Index best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (la::Index i = 0; i < values.size(); ++i) {
+    const double dist = std::abs(values(i) - target);
+    if (i != skip && dist < best_d) {
+      best_d = dist;
+      best = i;
+    }
+  }
+  return best;
+}
+
+/// The two eigenvalues of a cluster: nearest to ta, then nearest to tb among the rest.
+std::pair<la::Complex, la::Complex> pick_two(const la::ComplexVector& values, const la::Complex ta,
+                                             const la::Complex tb) {
+  const la::Index ia = nearest(values, ta, -1);
+  const la::Index ib = nearest(values, tb, ia);
+  return {values(ia), values(ib)};
+}
+
+/// Coalescence indicator c = Re (λa − λb)² of a cluster of two.
+double coalescence_indicator(const la::Complex a, const la::Complex b) {
+  const la::Complex d = a - b;
+  return (d * d).real();
+}
+
+/// Initial numbering: pairs by ascending frequency; odd label Im > 0 (5.7).
+la::ComplexVector initial_labels(const la::ComplexVector& raw, std::vector<int>& mode_partner) {
+  const la::Index n2 = raw.size();
+  std::vector<la::Index> order(static_cast<std::size_t>(n2));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](const la::Index a, const la::Index b) {
+    const double ma = std::abs(raw(a));
+    const double mb = std::abs(raw(b));
+    return ma < mb || (ma == mb && raw(a).imag() > raw(b).imag());
+  });
+  std::vector<bool> used(static_cast<std::size_t>(n2), false);
+  la::ComplexVector out(n2);
+  mode_partner.assign(static_cast<std::size_t>(n2), 0);
+  la::Index next = 0;
+  for (const la::Index i : order) {
+    if (used[static_cast<std::size_t>(i)]) {
+      continue;
+    }
+    used[static_cast<std::size_t>(i)] = true;
+    // Partner: the conjugate for a complex value, the next real value otherwise.
+    la::Index partner = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (const la::Index j : order) {
+      if (used[static_cast<std::size_t>(j)]) {
+        continue;
+      }
+      const bool real_i = raw(i).imag() == 0.0;
+      const bool real_j = raw(j).imag() == 0.0;
+      if (real_i != real_j) {
+        continue;
+      }
+      const double dist = real_i ? std::abs(raw(j)) : std::abs(raw(j) - std::conj(raw(i)));
+      if (dist < best) {
+        best = dist;
+        partner = j;
+      }
+    }
+    la::Complex first = raw(i);
+    la::Complex second = partner >= 0 ? raw(partner) : raw(i);
+    if (partner >= 0) {
+      used[static_cast<std::size_t>(partner)] = true;
+      if (first.imag() < second.imag() ||
+          (first.imag() == 0.0 && std::abs(second) < std::abs(first))) {
+        std::swap(first, second);
+      }
+    }
+    out(next) = first;
+    if (partner >= 0 && next + 1 < n2) {
+      out(next + 1) = second;
+      mode_partner[static_cast<std::size_t>(next)] = static_cast<int>(next + 1);
+      mode_partner[static_cast<std::size_t>(next + 1)] = static_cast<int>(next);
+      next += 2;
+    } else {
+      mode_partner[static_cast<std::size_t>(next)] = static_cast<int>(next);
+      next += 1;
+    }
+  }
+  return out;
+}
+
+/// Greedy matching of predicted values to new raw eigenvalues. Returns the new values in label
+/// order and whether every match was unambiguous.
+bool match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
+           const double ambiguity, const double abs_tol, const la::Index n_checked,
+           la::ComplexVector& out) {
+  const la::Index n2 = raw.size();
+  struct Pair {
+    double d;
+    la::Index p;
+    la::Index r;
+  };
+  std::vector<Pair> pairs;
+  pairs.reserve(static_cast<std::size_t>(n2 * n2));
+  for (la::Index p = 0; p < n2; ++p) {
+    for (la::Index r = 0; r < n2; ++r) {
+      pairs.push_back({std::abs(predicted(p) - raw(r)), p, r});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
+  std::vector<la::Index> of_p(static_cast<std::size_t>(n2), -1);
+  std::vector<bool> taken(static_cast<std::size_t>(n2), false);
+  la::Index assigned = 0;
+  for (const Pair& q : pairs) {
+    if (of_p[static_cast<std::size_t>(q.p)] < 0 && !taken[static_cast<std::size_t>(q.r)]) {
+      of_p[static_cast<std::size_t>(q.p)] = q.r;
+      taken[static_cast<std::size_t>(q.r)] = true;
+      if (++assigned == n2) {
+        break;
+      }
+    }
+  }
+  bool clear = true;
+  out.resize(n2);
+  for (la::Index p = 0; p < n2; ++p) {
+    const la::Index r = of_p[static_cast<std::size_t>(p)];
+    out(p) = raw(r);
+    const double d1 = std::abs(predicted(p) - raw(r));
+    const la::Index other = nearest(raw, predicted(p), r);
+    const double d2 = other >= 0 ? std::abs(predicted(p) - raw(other))
+                                 : std::numeric_limits<double>::infinity();
+    if (p < n_checked && d1 > abs_tol && d1 > ambiguity * d2) {
+      clear = false;
+    }
+  }
+  return clear;
+}
+
+/// Conjugate partner of each label at one point (−1 for a real eigenvalue).
+std::vector<int> conjugate_partners(const la::ComplexVector& lam) {
+  const la::Index n2 = lam.size();
+  std::vector<int> partner(static_cast<std::size_t>(n2), -1);
+  for (la::Index j = 0; j < n2; ++j) {
+    if (lam(j).imag() == 0.0 || partner[static_cast<std::size_t>(j)] >= 0) {
+      continue;
+    }
+    la::Index best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (la::Index k = 0; k < n2; ++k) {
+      if (k == j || partner[static_cast<std::size_t>(k)] >= 0 || lam(k).imag() == 0.0 ||
+          (lam(k).imag() > 0.0) == (lam(j).imag() > 0.0)) {
+        continue;
+      }
+      const double dist = std::abs(lam(k) - std::conj(lam(j)));
+      if (dist < best_d) {
+        best_d = dist;
+        best = k;
+      }
+    }
+    if (best >= 0) {
+      partner[static_cast<std::size_t>(j)] = static_cast<int>(best);
+      partner[static_cast<std::size_t>(best)] = static_cast<int>(j);
+    }
+  }
+  return partner;
+}
+
+struct Point {
+  double U = 0.0;
+  la::ComplexVector lam;  // label order
+  double det = 0.0;
+  double noise = 0.0;
+};
+
+la::Complex lerp(const la::Complex a, const la::Complex b, const double s) {
+  return a + (b - a) * s;
+}
+
+std::string label_of(const EventType type, const int a, const int b, const Labelling labelling) {
+  const auto mode = [](const int label) { return (label + 1) / 2; };
+  std::ostringstream s;
+  s << 'U';
+  if (labelling == Labelling::mode) {
+    const int ma = std::min(mode(a), mode(b));
+    const int mb = std::max(mode(a), mode(b));
+    if (type == EventType::divergence || ma == mb) {
+      s << ma;
+    } else {
+      s << ma << ',' << mb;
+    }
+    return s.str();
+  }
+  if (type == EventType::divergence) {
+    s << a;
+  } else {
+    s << std::min(a, b) << ',' << std::max(a, b);
+  }
+  return s.str();
+}
+
+/// The analysis state: sweep, labelling, event location.
+class Sweep {
+public:
+  Sweep(const FrozenFamily& family, const SweepOptions& options)
+      : options_(options), eval_(family) {}
+
+  StabilityResult run() {
+    StabilityResult result;
+    const double dir = options_.U_end > options_.U_begin ? 1.0 : -1.0;
+    eval_.set_scaling(options_.U_begin);
+    Point p0;
+    la::ComplexVector raw;
+    if (!eval_.spectrum(options_.U_begin, raw, p0.noise)) {
+      result.message = eval_.message();
+      return result;
+    }
+    p0.U = options_.U_begin;
+    p0.lam = initial_labels(raw, mode_partner_);
+    p0.det = eval_.determinant(p0.U);
+    n_tracked_ = options_.modes == 0 ? p0.lam.size()
+                                     : std::min<la::Index>(p0.lam.size(), 2 * options_.modes);
+    points_.push_back(p0);
+    hopf_memory_.assign(static_cast<std::size_t>(p0.lam.size()), {0, 0});
+    for (la::Index j = 0; j < n_tracked_; ++j) {
+      (void)hopf_check(p0, j, conjugate_partners(p0.lam)[static_cast<std::size_t>(j)]);
+    }
+    double h = options_.step;
+    while (dir * (options_.U_end - points_.back().U) > 0.0) {
+      const Point& cur = points_.back();
+      h = std::min(h, dir * (options_.U_end - cur.U));
+      Point next;
+      bool accepted = false;
+      while (!accepted) {
+        next.U = cur.U + dir * h;
+        if (!eval_.spectrum(next.U, raw, next.noise)) {
+          result.message = eval_.message();
+          return result;
+        }
+        const la::ComplexVector predicted = predict(next.U);
+        const bool clear = match(predicted, raw, options_.ambiguity, 4.0 * next.noise,
+                                 n_tracked_, next.lam);
+        if (clear || h <= options_.min_step) {
+          accepted = true;
+        } else {
+          h = std::max(0.5 * h, options_.min_step);
+        }
+      }
+      next.det = eval_.determinant(next.U);
+      relabel_splits(cur, next);
+      points_.push_back(next);
+      if (!detect(points_[points_.size() - 2], points_.back())) {
+        result.message = eval_.message();
+        return result;
+      }
+      h = std::min(2.0 * h, options_.step);
+    }
+    std::sort(events_.begin(), events_.end(),
+              [](const CriticalValue& a, const CriticalValue& b) { return a.U < b.U; });
+    deduplicate();
+    result.status = la::Status::success;
+    result.critical = events_;
+    for (const Point& p : points_) {
+      result.loci.U.push_back(p.U);
+      result.loci.lambda.push_back(p.lam);
+    }
+    return result;
+  }
+
+private:
+  la::ComplexVector predict(const double U) const {
+    const Point& a = points_.back();
+    if (points_.size() < 2) {
+      return a.lam;
+    }
+    const Point& b = points_[points_.size() - 2];
+    const double s = (U - a.U) / (a.U - b.U);
+    la::ComplexVector p = a.lam + (a.lam - b.lam) * s;
+    // A real eigenvalue predicted as real stays on the axis (the matching compares with exact
+    // reals of the real Schur form).
+    for (la::Index j = 0; j < p.size(); ++j) {
+      if (a.lam(j).imag() == 0.0 && b.lam(j).imag() == 0.0) {
+        p(j) = la::Complex(p(j).real(), 0.0);
+      }
+    }
+    return p;
+  }
+
+  // Where a complex pair has split into two reals, the one nearer zero takes the smaller label;
+  // the mode pairing follows the conjugate partners.
+  void relabel_splits(const Point& cur, Point& next) {
+    const std::vector<int> pc = conjugate_partners(cur.lam);
+    const std::vector<int> pn = conjugate_partners(next.lam);
+    for (std::size_t j = 0; j < pc.size(); ++j) {
+      const int k = pc[j];
+      if (k > static_cast<int>(j) && pn[j] < 0 && pn[static_cast<std::size_t>(k)] < 0) {
+        const auto jj = static_cast<la::Index>(j);
+        if (std::abs(next.lam(jj)) > std::abs(next.lam(k))) {
+          std::swap(next.lam(jj), next.lam(k));
+        }
+      }
+    }
+    for (std::size_t j = 0; j < pn.size(); ++j) {
+      if (pn[j] >= 0) {
+        mode_partner_[j] = pn[j];
+      }
+    }
+  }
+
+  [[nodiscard]] PhasePortrait portrait_at(const double U, const Point& a, const Point& b,
+                                          const int ia, const int ib) {
+    la::ComplexVector raw;
+    double noise = 0.0;
+    if (!eval_.spectrum(U, raw, noise)) {
+      return PhasePortrait::degenerate;
+    }
+    const double s = (U - a.U) / (b.U - a.U);
+    const auto [x, y] = pick_two(raw, lerp(a.lam(ia), b.lam(ia), s), lerp(a.lam(ib), b.lam(ib), s));
+    // The pair is well separated from the event at U ± δ: its values are accurate to a small
+    // multiple of ε relative to their size.
+    return classify(x, y, kClassifyTol * std::max(std::abs(x), std::abs(y)));
+  }
+
+  void classify_sides(CriticalValue& e, const Point& a, const Point& b) {
+    const double span = std::abs(b.U - a.U);
+    const double delta = std::min(1e-4 * std::max(1.0, std::abs(e.U)), 0.25 * span);
+    const Point& lo = a.U < b.U ? a : b;
+    const Point& hi = a.U < b.U ? b : a;
+    e.before = portrait_at(e.U - delta, lo, hi, e.first - 1, e.second - 1);
+    e.after = portrait_at(e.U + delta, lo, hi, e.first - 1, e.second - 1);
+  }
+
+  bool detect(const Point& a, const Point& b) {
+    const la::Index n2 = a.lam.size();
+    const std::vector<int> pa = conjugate_partners(a.lam);
+    const std::vector<int> pb = conjugate_partners(b.lam);
+    const double noise = std::max(a.noise, b.noise);
+    bool ok = true;
+    // Divergence: det K_eq changes sign.
+    if ((a.det < 0.0) != (b.det < 0.0) && a.det != 0.0) {
+      const double fa = a.det;
+      const double fb = b.det;
+      CriticalValue e;
+      e.type = EventType::divergence;
+      e.U = find_root([&](const double U) { return eval_.determinant(U); }, a.U, b.U, fa, fb,
+                      options_.tolerance);
+      la::Index j = 0;
+      double best = std::numeric_limits<double>::infinity();
+      for (la::Index k = 0; k < n2; ++k) {
+        const double size = std::abs(a.lam(k)) + std::abs(b.lam(k));
+        if (size < best) {
+          best = size;
+          j = k;
+        }
+      }
+      e.first = static_cast<int>(j) + 1;
+      e.second = mode_partner_[static_cast<std::size_t>(j)] + 1;
+      e.eigenvalue = la::Complex(0.0, 0.0);
+      finish(e, a, b);
+    }
+    for (la::Index j = 0; j < n_tracked_; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      // Coalescence on the real axis: two reals ↔ a conjugate pair.
+      for (const bool forward : {true, false}) {
+        const std::vector<int>& pc = forward ? pb : pa;  // complex side
+        const std::vector<int>& pr = forward ? pa : pb;  // real side
+        const int k = pc[uj];
+        if (k > static_cast<int>(j) && k < n_tracked_ && pr[uj] < 0 &&
+            pr[static_cast<std::size_t>(k)] < 0) {
+          ok = ok && coalescence(a, b, j, k);
+        }
+      }
+      // Imaginary-axis collision (conservative gyroscopic systems) and Hopf crossings, on the
+      // upper half plane only (the conjugates mirror them).
+      if (a.lam(j).imag() > 0.0 && b.lam(j).imag() > 0.0 && pa[uj] >= 0 && pb[uj] >= 0) {
+        for (la::Index k = j + 1; k < n_tracked_; ++k) {
+          if (a.lam(k).imag() > 0.0 && b.lam(k).imag() > 0.0) {
+            ok = ok && imaginary_axis_collision(a, b, j, k, noise);
+          }
+        }
+      }
+      ok = ok && hopf_check(b, j, pb[uj]);
+    }
+    return ok;
+  }
+
+  // A Hopf crossing: the real part of a complex eigenvalue (upper half plane) changes sign
+  // between the last point where it was clearly non-zero and this one, the eigenvalue staying
+  // complex throughout. A real part at noise level (e.g. on a grid point at the crossing) does
+  // not count as a sign.
+  bool hopf_check(const Point& b, const la::Index j, const int partner) {
+    auto& memory = hopf_memory_[static_cast<std::size_t>(j)];
+    if (b.lam(j).imag() <= 0.0 || partner < 0) {
+      memory = {0, 0};
+      return true;
+    }
+    const double re = b.lam(j).real();
+    if (std::abs(re) <= 4.0 * b.noise) {
+      return true;
+    }
+    const int sign = re < 0.0 ? -1 : 1;
+    const std::size_t here = points_.size() - 1;
+    bool ok = true;
+    if (memory.first != 0 && memory.first != sign) {
+      ok = hopf(points_[memory.second], b, j, partner);
+    }
+    memory = {sign, here};
+    return ok;
+  }
+
+  bool coalescence(const Point& a, const Point& b, const la::Index j, const la::Index k) {
+    bool ok = true;
+    const auto indicator = [&](const double U) {
+      la::ComplexVector raw;
+      double noise = 0.0;
+      if (!eval_.spectrum(U, raw, noise)) {
+        ok = false;
+        return 0.0;
+      }
+      const double s = (U - a.U) / (b.U - a.U);
+      const la::Complex centre = 0.5 * (lerp(a.lam(j), b.lam(j), s) + lerp(a.lam(k), b.lam(k), s));
+      const la::Complex c(centre.real(), 0.0);
+      const auto [x, y] = pick_two(raw, c, c);
+      return coalescence_indicator(x, y);
+    };
+    const double fa = coalescence_indicator(a.lam(j), a.lam(k));
+    const double fb = coalescence_indicator(b.lam(j), b.lam(k));
+    if ((fa < 0.0) == (fb < 0.0)) {
+      return true;  // not a sign change of the cluster indicator (cannot happen generically)
+    }
+    CriticalValue e;
+    e.type = EventType::coalescence;
+    e.U = find_root(indicator, a.U, b.U, fa, fb, options_.tolerance);
+    e.first = static_cast<int>(std::min(j, k)) + 1;
+    e.second = static_cast<int>(std::max(j, k)) + 1;
+    const double s = (e.U - a.U) / (b.U - a.U);
+    e.eigenvalue = la::Complex(
+        0.5 * (lerp(a.lam(j), b.lam(j), s) + lerp(a.lam(k), b.lam(k), s)).real(), 0.0);
+    finish(e, a, b);
+    return ok;
+  }
+
+  bool imaginary_axis_collision(const Point& a, const Point& b, const la::Index j,
+                                const la::Index k, const double noise) {
+    const auto on_axis = [&](const Point& p) {
+      return std::abs(p.lam(j).real()) <= 4.0 * noise && std::abs(p.lam(k).real()) <= 4.0 * noise;
+    };
+    const auto symmetric_off_axis = [&](const Point& p) {
+      const double size = std::abs(p.lam(j).real() - p.lam(k).real());
+      return size > 8.0 * noise && std::abs(p.lam(j).real() + p.lam(k).real()) <= 1e-6 * size &&
+             std::abs(p.lam(j).imag() - p.lam(k).imag()) <= 1e-6 * size;
+    };
+    if (!((on_axis(a) && symmetric_off_axis(b)) || (on_axis(b) && symmetric_off_axis(a)))) {
+      return true;
+    }
+    bool ok = true;
+    const auto indicator = [&](const double U) {
+      la::ComplexVector raw;
+      double n = 0.0;
+      if (!eval_.spectrum(U, raw, n)) {
+        ok = false;
+        return 0.0;
+      }
+      const double s = (U - a.U) / (b.U - a.U);
+      const la::Complex centre = 0.5 * (lerp(a.lam(j), b.lam(j), s) + lerp(a.lam(k), b.lam(k), s));
+      const la::Complex c(0.0, centre.imag());
+      const auto [x, y] = pick_two(raw, c, c);
+      return coalescence_indicator(x, y);
+    };
+    const double fa = coalescence_indicator(a.lam(j), a.lam(k));
+    const double fb = coalescence_indicator(b.lam(j), b.lam(k));
+    if ((fa < 0.0) == (fb < 0.0)) {
+      return true;
+    }
+    CriticalValue e;
+    e.type = EventType::coalescence;
+    e.U = find_root(indicator, a.U, b.U, fa, fb, options_.tolerance);
+    e.first = static_cast<int>(j) + 1;
+    e.second = static_cast<int>(k) + 1;
+    const double s = (e.U - a.U) / (b.U - a.U);
+    e.eigenvalue = la::Complex(
+        0.0, 0.5 * (lerp(a.lam(j), b.lam(j), s) + lerp(a.lam(k), b.lam(k), s)).imag());
+    finish(e, a, b);
+    return ok;
+  }
+
+  bool hopf(const Point& a, const Point& b, const la::Index j, const int partner) {
+    bool ok = true;
+    const auto indicator = [&](const double U) {
+      la::ComplexVector raw;
+      double n = 0.0;
+      if (!eval_.spectrum(U, raw, n)) {
+        ok = false;
+        return 0.0;
+      }
+      const double s = (U - a.U) / (b.U - a.U);
+      return raw(nearest(raw, lerp(a.lam(j), b.lam(j), s), -1)).real();
+    };
+    CriticalValue e;
+    e.type = EventType::hopf;
+    e.U = find_root(indicator, a.U, b.U, a.lam(j).real(), b.lam(j).real(), options_.tolerance);
+    e.first = std::min(static_cast<int>(j), partner) + 1;
+    e.second = std::max(static_cast<int>(j), partner) + 1;
+    const double s = (e.U - a.U) / (b.U - a.U);
+    e.eigenvalue = la::Complex(0.0, lerp(a.lam(j), b.lam(j), s).imag());
+    finish(e, a, b);
+    return ok;
+  }
+
+  void finish(CriticalValue& e, const Point& a, const Point& b) {
+    e.label = label_of(e.type, e.first, e.second, options_.labelling);
+    classify_sides(e, a, b);
+    events_.push_back(e);
+  }
+
+  // Conservative systems produce mirror events (the ± real pairs coalesce together): one entry
+  // per (type, label, U).
+  void deduplicate() {
+    std::vector<CriticalValue> out;
+    for (const CriticalValue& e : events_) {
+      const bool dup = std::any_of(out.begin(), out.end(), [&](const CriticalValue& o) {
+        return o.type == e.type && o.label == e.label &&
+               std::abs(o.U - e.U) <= 1e-7 * std::max(1.0, std::abs(e.U));
+      });
+      if (!dup) {
+        out.push_back(e);
+      }
+    }
+    events_ = std::move(out);
+  }
+
+  SweepOptions options_;
+  Evaluator eval_;
+  std::vector<Point> points_;
+  la::Index n_tracked_ = 0;  // labels 1 … n_tracked_ are checked for ambiguity and events
+  std::vector<int> mode_partner_;
+  std::vector<std::pair<int, std::size_t>> hopf_memory_;  // per label: last clear sign, point
+  std::vector<CriticalValue> events_;
+};
+
+void check_options(const SweepOptions& o) {
+  const char* where = "analyse";
+  require_finite(where, "options.U_begin", o.U_begin);
+  require_finite(where, "options.U_end", o.U_end);
+  require(o.U_end != o.U_begin, where, "options.U_end", o.U_end, "a value different from U_begin");
+  require_positive(where, "options.step", o.step);
+  require(std::isfinite(o.min_step) && o.min_step > 0.0 && o.min_step <= o.step, where,
+          "options.min_step", o.min_step, "a value in (0, step]");
+  require(o.ambiguity > 0.0 && o.ambiguity < 1.0, where, "options.ambiguity", o.ambiguity,
+          "a ratio in (0, 1)");
+  require(o.modes >= 0, where, "options.modes", o.modes, "a count >= 0 (0: every mode)");
+  check_tolerance(where, o.tolerance);
+}
+
+}  // namespace
+
+StabilityResult analyse(const FrozenFamily& family, const SweepOptions& options) {
+  check_options(options);
+  Sweep sweep(family, options);
+  return sweep.run();
+}
+
+std::vector<double> static_critical_values(const FrozenFamily& family, const double U_lo,
+                                           const double U_hi, const int n_samples,
+                                           const double tolerance) {
+  const char* where = "static_critical_values";
+  require_finite(where, "U_lo", U_lo);
+  require(std::isfinite(U_hi) && U_hi > U_lo, where, "U_hi", U_hi, "a finite value > U_lo");
+  require(n_samples >= 1, where, "n_samples", n_samples, "at least 1");
+  check_tolerance(where, tolerance);
+  Evaluator eval(family);
+  eval.set_scaling(U_lo);
+  std::vector<double> roots;
+  double ua = U_lo;
+  double fa = eval.determinant(ua);
+  for (int i = 1; i <= n_samples; ++i) {
+    const double ub = U_lo + (U_hi - U_lo) * i / n_samples;
+    const double fb = eval.determinant(ub);
+    if (fa != 0.0 && (fa < 0.0) != (fb < 0.0)) {
+      roots.push_back(find_root([&](const double U) { return eval.determinant(U); }, ua, ub, fa,
+                                fb, tolerance));
+    }
+    ua = ub;
+    fa = fb;
+  }
+  return roots;
+}
+
+Refined refine(const FrozenFamily& family, const CriticalValue& near, const double half_width,
+               const double tolerance) {
+  const char* where = "refine";
+  require_positive(where, "half_width", half_width);
+  check_tolerance(where, tolerance);
+  Refined out;
+  out.value = near;
+  Evaluator eval(family);
+  eval.set_scaling(near.U - half_width);
+  // The cluster is followed from the window's centre outwards by nearest values.
+  la::Complex target = near.eigenvalue;
+  bool ok = true;
+  const auto indicator = [&](const double U) -> double {
+    if (near.type == EventType::divergence) {
+      return eval.determinant(U);
+    }
+    la::ComplexVector raw;
+    double noise = 0.0;
+    if (!eval.spectrum(U, raw, noise)) {
+      ok = false;
+      return 0.0;
+    }
+    if (near.type == EventType::hopf) {
+      const la::Index i = nearest(raw, target, -1);
+      target = raw(i);
+      return raw(i).real();
+    }
+    const auto [x, y] = pick_two(raw, target, target);
+    target = 0.5 * (x + y);
+    if (near.eigenvalue.imag() == 0.0) {
+      target = la::Complex(target.real(), 0.0);
+    }
+    return coalescence_indicator(x, y);
+  };
+  constexpr int kSamples = 16;
+  const la::Complex centre_target = target;
+  for (const double side : {1.0, -1.0}) {
+    target = centre_target;
+    double prev_U = near.U;
+    double prev_f = indicator(prev_U);
+    for (int i = 1; i <= kSamples / 2 && ok; ++i) {
+      const double U = near.U + side * half_width * i / (kSamples / 2);
+      const la::Complex before = target;
+      const double f = indicator(U);
+      if (prev_f != 0.0 && (f < 0.0) != (prev_f < 0.0)) {
+        target = before;
+        const double root = find_root(indicator, prev_U, U, prev_f, f, tolerance);
+        if (ok) {
+          out.value.U = root;
+          out.value.eigenvalue = target;
+          out.status = la::Status::success;
+        }
+        return out;
+      }
+      prev_U = U;
+      prev_f = f;
+    }
+  }
+  return out;
+}
+
+}  // namespace flexb::stab
