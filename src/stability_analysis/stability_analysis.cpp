@@ -40,6 +40,54 @@ const char* to_string(const PhasePortrait portrait) {
   return "?";
 }
 
+namespace {
+
+// Diagonal similarity D ← S⁻¹ D S with powers of 2 (Parlett & Reinsch 1969, as LAPACK's gebal
+// without permutations): equalises row and column norms so that the eigenvalues of the widely
+// scaled D (entries from 1 to ω_max²) are computed with an error of order ε‖D_balanced‖, and the
+// QR iteration converges on the conservative (purely imaginary) spectra of supported pipes.
+void balance(la::Matrix& a) {
+  constexpr double radix = 2.0;
+  constexpr double radix2 = radix * radix;
+  const la::Index n = a.rows();
+  bool done = false;
+  for (int sweep = 0; sweep < 100 && !done; ++sweep) {
+    done = true;
+    for (la::Index i = 0; i < n; ++i) {
+      double c = 0.0;
+      double r = 0.0;
+      for (la::Index j = 0; j < n; ++j) {
+        if (j != i) {
+          c += std::abs(a(j, i));
+          r += std::abs(a(i, j));
+        }
+      }
+      if (c == 0.0 || r == 0.0) {
+        continue;
+      }
+      const double s = c + r;
+      double f = 1.0;
+      double g = r / radix;
+      while (c < g) {
+        f *= radix;
+        c *= radix2;
+      }
+      g = r * radix;
+      while (c > g) {
+        f /= radix;
+        c /= radix2;
+      }
+      if ((c + r) / f < 0.95 * s) {
+        done = false;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 FrozenSpectrum frozen_eigenvalues(const dyn::SystemMatrices& system) {
   FrozenSpectrum s;
   la::Matrix d;
@@ -47,6 +95,7 @@ FrozenSpectrum frozen_eigenvalues(const dyn::SystemMatrices& system) {
   if (s.status != la::Status::success) {
     return s;
   }
+  balance(d);
   la::GeneralEigenResult r = la::general_eigen(d, false);
   s.status = r.status;
   s.eigenvalues = std::move(r.eigenvalues);
@@ -57,7 +106,9 @@ PhasePortrait classify(const la::Complex a, const la::Complex b, const double to
   require_non_negative("classify", "tol", tol);
   const bool complex_pair = a.imag() != 0.0 || b.imag() != 0.0;
   if (complex_pair) {
-    const double re = 0.5 * (a.real() + b.real());
+    // The larger real part decides (the two are equal for a conjugate pair; for the upper half
+    // of a quadruple σ ± iω, −σ ± iω after an imaginary-axis collision it is σ).
+    const double re = std::max(a.real(), b.real());
     if (std::abs(re) <= tol) {
       return PhasePortrait::centre;
     }
@@ -81,6 +132,15 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kClassifyTol = 1e-9;  // relative zero / coincidence test of classify_sides
+// A complex eigenvalue counts as on the imaginary axis when |Re λ| ≤ kAxisTol·|λ| (or the
+// absolute noise): the real parts of a conservative gyroscopic system's eigenvalues are zero in
+// exact arithmetic and of order ε·cond·‖D‖ computed, well below 1e-6·|λ|; a real part that
+// grows from a Hopf crossing or a collision exceeds it within one sweep step.
+constexpr double kAxisTol = 1e-6;
+
+bool on_imaginary_axis(const la::Complex z, const double noise) {
+  return std::abs(z.real()) <= std::max(4.0 * noise, kAxisTol * std::abs(z));
+}
 
 void check_tolerance(const char* where, const double tolerance) {
   require(std::isfinite(tolerance) && tolerance > 0.0 && tolerance <= 1e-6, where, "tolerance",
@@ -117,6 +177,7 @@ public:
       fail(U, "the mass matrix M is singular");
       return false;
     }
+    balance(d_);
     la::GeneralEigenResult r = la::general_eigen(d_, false);
     if (r.status != la::Status::success) {
       fail(U, "the eigen-solver did not converge");
@@ -487,7 +548,7 @@ private:
     const auto [x, y] = pick_two(raw, lerp(a.lam(ia), b.lam(ia), s), lerp(a.lam(ib), b.lam(ib), s));
     // The pair is well separated from the event at U ± δ: its values are accurate to a small
     // multiple of ε relative to their size.
-    return classify(x, y, kClassifyTol * std::max(std::abs(x), std::abs(y)));
+    return classify(x, y, std::max(kClassifyTol * std::max(std::abs(x), std::abs(y)), noise));
   }
 
   void classify_sides(CriticalValue& e, const Point& a, const Point& b) {
@@ -564,7 +625,7 @@ private:
       return true;
     }
     const double re = b.lam(j).real();
-    if (std::abs(re) <= 4.0 * b.noise) {
+    if (on_imaginary_axis(b.lam(j), b.noise)) {
       return true;
     }
     const int sign = re < 0.0 ? -1 : 1;
@@ -612,12 +673,15 @@ private:
   bool imaginary_axis_collision(const Point& a, const Point& b, const la::Index j,
                                 const la::Index k, const double noise) {
     const auto on_axis = [&](const Point& p) {
-      return std::abs(p.lam(j).real()) <= 4.0 * noise && std::abs(p.lam(k).real()) <= 4.0 * noise;
+      return on_imaginary_axis(p.lam(j), noise) && on_imaginary_axis(p.lam(k), noise);
     };
     const auto symmetric_off_axis = [&](const Point& p) {
+      // σ + iω and −σ + iω (the upper half of a Hamiltonian quadruple).
       const double size = std::abs(p.lam(j).real() - p.lam(k).real());
-      return size > 8.0 * noise && std::abs(p.lam(j).real() + p.lam(k).real()) <= 1e-6 * size &&
-             std::abs(p.lam(j).imag() - p.lam(k).imag()) <= 1e-6 * size;
+      const double slack = kAxisTol * std::abs(p.lam(j));
+      return !on_imaginary_axis(p.lam(j), noise) &&
+             std::abs(p.lam(j).real() + p.lam(k).real()) <= std::max(slack, 1e-6 * size) &&
+             std::abs(p.lam(j).imag() - p.lam(k).imag()) <= std::max(slack, 1e-6 * size);
     };
     if (!((on_axis(a) && symmetric_off_axis(b)) || (on_axis(b) && symmetric_off_axis(a)))) {
       return true;
@@ -684,14 +748,23 @@ private:
 
   // Conservative systems produce mirror events (the ± real pairs coalesce together): one entry
   // per (type, label, U).
+  // A conservative system's divergence is also a coalescence at λ = 0 (±iω → 0 → ±σ): it is
+  // reported once, as the divergence.
   void deduplicate() {
+    const auto same_U = [](const CriticalValue& a, const CriticalValue& b) {
+      return std::abs(a.U - b.U) <= 1e-7 * std::max(1.0, std::abs(a.U));
+    };
     std::vector<CriticalValue> out;
     for (const CriticalValue& e : events_) {
       const bool dup = std::any_of(out.begin(), out.end(), [&](const CriticalValue& o) {
-        return o.type == e.type && o.label == e.label &&
-               std::abs(o.U - e.U) <= 1e-7 * std::max(1.0, std::abs(e.U));
+        return o.type == e.type && o.label == e.label && same_U(o, e);
       });
-      if (!dup) {
+      const bool divergence_too =
+          e.type == EventType::coalescence &&
+          std::any_of(events_.begin(), events_.end(), [&](const CriticalValue& o) {
+            return o.type == EventType::divergence && same_U(o, e);
+          });
+      if (!dup && !divergence_too) {
         out.push_back(e);
       }
     }

@@ -115,6 +115,7 @@ TEST(StabilityAnalysis, CollisionOnTheImaginaryAxis) {
   EXPECT_TRUE(near(r.critical[0].U, 0.5, kRootTol));
   EXPECT_TRUE(near(r.critical[0].eigenvalue.imag(), std::sqrt(1.5), 1e-4));
   EXPECT_EQ(r.critical[0].before, stab::PhasePortrait::centre);
+  EXPECT_EQ(r.critical[0].after, stab::PhasePortrait::unstable_focus);  // σ ± iω, −σ ± iω
   o.labelling = stab::Labelling::mode;
   EXPECT_EQ(stab::analyse(collision_family, o).critical.at(0).label, "U1,2");
 }
