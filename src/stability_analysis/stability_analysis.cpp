@@ -226,7 +226,8 @@ double find_root(F&& f, double a, double b, double fa, double fb, const double t
     return b;
   }
   std::uintmax_t max_iter = 200;
-  const boost::math::tools::eps_tolerance<double> tol(tolerance_bits(tolerance));
+  const boost::math::tools::eps_tolerance<double> tol(
+      static_cast<unsigned>(tolerance_bits(tolerance)));
   const std::pair<double, double> r =
       boost::math::tools::toms748_solve(f, a, b, fa, fb, tol, max_iter);
   return 0.5 * (r.first + r.second);
@@ -449,7 +450,7 @@ public:
     p0.lam = initial_labels(raw, mode_partner_);
     p0.det = eval_.determinant(p0.U);
     n_tracked_ = options_.modes == 0 ? p0.lam.size()
-                                     : std::min<la::Index>(p0.lam.size(), 2 * options_.modes);
+                                     : std::min<la::Index>(p0.lam.size(), 2 * la::Index{options_.modes});
     points_.push_back(p0);
     hopf_memory_.assign(static_cast<std::size_t>(p0.lam.size()), {0, 0});
     for (la::Index j = 0; j < n_tracked_; ++j) {
@@ -498,7 +499,7 @@ public:
   }
 
 private:
-  la::ComplexVector predict(const double U) const {
+  [[nodiscard]] la::ComplexVector predict(const double U) const {
     const Point& a = points_.back();
     if (points_.size() < 2) {
       return a.lam;
@@ -869,7 +870,7 @@ Refined refine(const FrozenFamily& family, const CriticalValue& near, const doub
     double prev_U = near.U;
     double prev_f = indicator(prev_U);
     for (int i = 1; i <= kSamples / 2 && ok; ++i) {
-      const double U = near.U + side * half_width * i / (kSamples / 2);
+      const double U = near.U + side * half_width * i / (0.5 * kSamples);
       const la::Complex before = target;
       const double f = indicator(U);
       if (prev_f != 0.0 && (f < 0.0) != (prev_f < 0.0)) {
