@@ -14,6 +14,11 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// The replacement pair must hand malloc'ed storage to free; GCC 12 at -O1 flags the free in the
+// replaced operator delete as "mismatched" (it pairs it with the operator new it replaces), a
+// false positive for replacement allocation functions, silenced for these definitions only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(const std::size_t size) {
   ++g_allocations;
   if (void* p = std::malloc(size == 0 ? 1 : size)) {
@@ -23,6 +28,7 @@ void* operator new(const std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t /*size*/) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 // One element's full set, and a second assembly of a 10-element root-force model with a tip
 // mass (every element term formed) into outputs of the right size: zero allocations (exact).
