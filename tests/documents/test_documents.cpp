@@ -10,6 +10,7 @@
 // clang-tidy with zero findings, warnings as errors) and the Debian-packages-only rule are pinned
 // by reading the files that define them, so that weakening a gate fails this test.
 #include "flexb_test_support.hpp"
+#include "verification_catalogue/check.hpp"
 
 #include <sys/wait.h>
 
@@ -380,7 +381,8 @@ TEST(TheoryIds, EveryCitedIdIsDefinedInTheSrs) {
   for (std::string line; std::getline(lines, line);) {
     for (const std::string lead : {"#### ", "| "}) {
       if (line.starts_with(lead)) {
-        const auto ids = cited_ids(line.substr(lead.size(), line.find(' ', lead.size()) - lead.size()));
+        const auto first = line.substr(lead.size(), line.find(' ', lead.size()) - lead.size());
+        const auto ids = cited_ids(first);
         defined.insert(ids.begin(), ids.end());
       }
     }
@@ -390,7 +392,8 @@ TEST(TheoryIds, EveryCitedIdIsDefinedInTheSrs) {
   EXPECT_TRUE(defined.contains("LC:rotationParametrisation"));
   EXPECT_FALSE(cited_ids("std::vector, http://x, Type A: none, IMA:x").size() > 0);
   // Cited anywhere in the documents, sources and tests.
-  for (const char* top : {"requirements", "module-guide", "interfaces", "src", "tests", "verification"}) {
+  for (const char* top :
+       {"requirements", "module-guide", "interfaces", "src", "tests", "verification"}) {
     if (!fs::exists(kSource / top)) {
       continue;
     }
@@ -407,3 +410,35 @@ TEST(TheoryIds, EveryCitedIdIsDefinedInTheSrs) {
     }
   }
 }
+
+// @req NFR-TRACE-7
+TEST(VerificationCatalogue, EveryCheckNamesADefinedRequirementAndItsEvidence) {
+  // The requirement IDs defined by the headings "### R-AREA-N — …" of requirements/**.md.
+  std::set<std::string> defined;
+  for (const auto& entry : fs::recursive_directory_iterator(kSource / "requirements")) {
+    if (entry.path().extension() != ".md") {
+      continue;
+    }
+    std::istringstream lines(read(entry.path()));
+    for (std::string line; std::getline(lines, line);) {
+      if (line.starts_with("### ")) {
+        defined.insert(line.substr(4, line.find(' ', 4) - 4));
+      }
+    }
+  }
+  ASSERT_TRUE(defined.contains("R-VER-1"));
+  std::set<std::string> ids;
+  for (const auto& c : flexb::verify::all_checks()) {
+    EXPECT_TRUE(defined.contains(c.requirement))
+        << "check " << c.id << " names requirement '" << c.requirement
+        << "', not defined in requirements/";
+    EXPECT_TRUE(ids.insert(c.id).second) << "check ID " << c.id << " is used twice";
+    EXPECT_FALSE(c.source.empty()) << "check " << c.id << " has no source in the thesis";
+    EXPECT_FALSE(c.tolerance_reason.empty())
+        << "check " << c.id << " gives no reason for its tolerance";
+    if (c.verdict == flexb::verify::Verdict::known_disagreement) {
+      EXPECT_FALSE(c.evidence.empty()) << "known disagreement " << c.id << " has no evidence";
+    }
+  }
+}
+
