@@ -1,0 +1,12 @@
+flexb_module(NAME output SOURCES output.cpp progress.cpp plot.cpp USES contracts)
+
+# The plotter: tools/plot.py run by a Python 3 that has matplotlib. Prefer the interpreter CMake
+# found; fall back to Debian's /usr/bin/python3 (python3-matplotlib) when that one lacks it.
+set(flexb_python ${Python3_EXECUTABLE})
+execute_process(COMMAND ${flexb_python} -c "import matplotlib"
+                RESULT_VARIABLE flexb_no_matplotlib OUTPUT_QUIET ERROR_QUIET)
+if(flexb_no_matplotlib AND EXISTS /usr/bin/python3)
+  set(flexb_python /usr/bin/python3)
+endif()
+target_compile_definitions(flexb_output PRIVATE
+  FLEXB_PYTHON="${flexb_python}" FLEXB_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot.py")

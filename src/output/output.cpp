@@ -1,0 +1,248 @@
+// Output: atomic files, CSV, JSON (interfaces/output.md).
+#include "output/output.hpp"
+
+#include "contracts/contracts.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace flexb::out {
+
+std::string format_double(const double x) { return format_value(x); }
+
+// ---- AtomicFile -----------------------------------------------------------------------------
+
+AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+  const std::filesystem::path dir = target_.parent_path();
+  std::error_code ec;
+  if (!dir.empty()) {
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+      throw OutputError("cannot create directory " + dir.string() + ": " + ec.message());
+    }
+  }
+  temporary_ = dir / ("." + target_.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  stream_.open(temporary_, std::ios::binary | std::ios::trunc);
+  if (!stream_) {
+    throw OutputError("cannot create " + temporary_.string() + " (for " + target_.string() +
+                      ")");
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    stream_.close();
+    std::error_code ec;
+    std::filesystem::remove(temporary_, ec);  // best effort: nothing left under a final name
+  }
+}
+
+void AtomicFile::commit() {
+  FLEXB_ASSERT(!committed_);
+  stream_.flush();
+  const bool written = static_cast<bool>(stream_);
+  stream_.close();
+  if (!written || stream_.fail()) {
+    throw OutputError("writing " + target_.string() + " failed (disk full or I/O error)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary_, target_, ec);
+  if (ec) {
+    throw OutputError("cannot rename " + temporary_.string() + " to " + target_.string() + ": " +
+                      ec.message());
+  }
+  committed_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string_view content) {
+  AtomicFile file(path);
+  file.stream().write(content.data(), static_cast<std::streamsize>(content.size()));
+  file.commit();
+}
+
+// ---- CSV ------------------------------------------------------------------------------------
+
+void CsvCell::write(std::ostream& out) const {
+  if (const auto* x = std::get_if<double>(&value_)) {
+    out << format_double(*x);
+    return;
+  }
+  const std::string_view s = std::get<std::string_view>(value_);
+  if (s.find_first_of(",\"\r\n") == std::string_view::npos) {
+    out << s;
+    return;
+  }
+  out << '"';
+  for (const char ch : s) {
+    if (ch == '"') {
+      out << '"';
+    }
+    out << ch;
+  }
+  out << '"';
+}
+
+CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string> columns)
+    : out_(out), columns_(std::move(columns)) {
+  require(!columns_.empty(), "CsvWriter", "columns.size()", 0.0, "at least one column");
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (i > 0) {
+      out_ << ',';
+    }
+    CsvCell(std::string_view(columns_[i])).write(out_);
+  }
+  out_ << '\n';
+}
+
+void CsvWriter::row(const std::span<const CsvCell> cells) {
+  require(cells.size() == columns_.size(), "CsvWriter::row", "cells.size()",
+          static_cast<double>(cells.size()),
+          "the number of columns, " + std::to_string(columns_.size()));
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i > 0) {
+      out_ << ',';
+    }
+    cells[i].write(out_);
+  }
+  out_ << '\n';
+  ++rows_;
+}
+
+// ---- JSON -----------------------------------------------------------------------------------
+
+std::string json_quote(const std::string_view s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    switch (ch) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      default:
+        if (static_cast<unsigned char>(ch) < 0x20U) {
+          std::array<char, 8> esc{};
+          (void)std::snprintf(esc.data(), esc.size(), "\\u%04x",
+                              static_cast<unsigned>(static_cast<unsigned char>(ch)));
+          out += esc.data();
+        } else {
+          out += ch;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+Json Json::numbers(const std::span<const double> xs) {
+  Array a;
+  a.reserve(xs.size());
+  for (const double x : xs) {
+    a.emplace_back(x);
+  }
+  return {std::move(a)};
+}
+
+Json Json::strings(const std::span<const std::string> xs) {
+  Array a;
+  a.reserve(xs.size());
+  for (const auto& x : xs) {
+    a.emplace_back(x);
+  }
+  return {std::move(a)};
+}
+
+Json& Json::set(std::string key, Json value) {
+  if (std::holds_alternative<std::nullptr_t>(value_)) {
+    value_ = Object{};
+  }
+  auto* object = std::get_if<Object>(&value_);
+  require(object != nullptr, "Json::set", "this", 0.0, "a JSON object (or null)");
+  object->emplace_back(std::move(key), std::move(value));
+  return *this;
+}
+
+Json& Json::push(Json value) {
+  if (std::holds_alternative<std::nullptr_t>(value_)) {
+    value_ = Array{};
+  }
+  auto* array = std::get_if<Array>(&value_);
+  require(array != nullptr, "Json::push", "this", 0.0, "a JSON array (or null)");
+  array->push_back(std::move(value));
+  return *this;
+}
+
+std::string Json::dump(const int indent) const {
+  std::string out;
+  write(out, indent, 0);
+  return out;
+}
+
+void Json::write(std::string& out, const int indent, const int depth) const {
+  const auto newline = [&](const int level) {
+    if (indent > 0) {
+      out += '\n';
+      out.append(static_cast<std::size_t>(indent) * static_cast<std::size_t>(level), ' ');
+    }
+  };
+  if (std::holds_alternative<std::nullptr_t>(value_)) {
+    out += "null";
+  } else if (const auto* b = std::get_if<bool>(&value_)) {
+    out += *b ? "true" : "false";
+  } else if (const auto* x = std::get_if<double>(&value_)) {
+    out += std::isfinite(*x) ? format_double(*x) : "null";
+  } else if (const auto* s = std::get_if<std::string>(&value_)) {
+    out += json_quote(*s);
+  } else if (const auto* a = std::get_if<Array>(&value_)) {
+    if (a->empty()) {
+      out += "[]";
+      return;
+    }
+    out += '[';
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      out += i == 0 ? "" : ",";
+      newline(depth + 1);
+      (*a)[i].write(out, indent, depth + 1);
+    }
+    newline(depth);
+    out += ']';
+  } else {
+    const auto& o = std::get<Object>(value_);
+    if (o.empty()) {
+      out += "{}";
+      return;
+    }
+    out += '{';
+    for (std::size_t i = 0; i < o.size(); ++i) {
+      out += i == 0 ? "" : ",";
+      newline(depth + 1);
+      out += json_quote(o[i].first);
+      out += indent > 0 ? ": " : ":";
+      o[i].second.write(out, indent, depth + 1);
+    }
+    newline(depth);
+    out += '}';
+  }
+}
+
+}  // namespace flexb::out

@@ -1,0 +1,213 @@
+// Module: output (software-decision module beyond the thesis's thirteen; see
+// module-guide/MG.md and interfaces/output.md). Secret: how results reach the file system — the
+// atomic write (temporary name, then rename), the CSV and JSON text formats, the progress line
+// on a terminal and how plots are drawn (tools/plot.py, matplotlib).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <initializer_list>
+#include <iosfwd>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace flexb::out {
+
+/// A file could not be written. what() names the file and the reason.
+class OutputError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Shortest decimal text that reads back (strtod) to the same double; "nan", "inf", "-inf" for
+/// non-finite values.
+[[nodiscard]] std::string format_double(double x);
+
+// ---- atomic files ---------------------------------------------------------------------------
+
+/// A file written under a temporary name in the target's directory and renamed to the target
+/// by commit(). Until commit() the target is untouched; destroying an uncommitted AtomicFile
+/// removes the temporary, so a failed run leaves no file under the target's name.
+class AtomicFile {
+public:
+  /// Creates the target's directory if needed and opens the temporary
+  /// "<dir>/.<name>.tmp-<pid>". Throws OutputError when it cannot be created.
+  explicit AtomicFile(std::filesystem::path target);
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  AtomicFile(AtomicFile&&) = delete;
+  AtomicFile& operator=(AtomicFile&&) = delete;
+  ~AtomicFile();
+
+  [[nodiscard]] std::ostream& stream() { return stream_; }
+  [[nodiscard]] const std::filesystem::path& target() const noexcept { return target_; }
+  [[nodiscard]] const std::filesystem::path& temporary() const noexcept { return temporary_; }
+  /// Flushes, closes and renames the temporary to the target (replacing it). Throws
+  /// OutputError when a write failed or the rename fails. Pre: not yet committed.
+  void commit();
+
+private:
+  std::filesystem::path target_;
+  std::filesystem::path temporary_;
+  std::ofstream stream_;
+  bool committed_ = false;
+};
+
+/// Writes content to path atomically (AtomicFile). Throws OutputError.
+void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+// ---- CSV ------------------------------------------------------------------------------------
+
+/// One CSV cell: a number (written by format_double) or a text (quoted when it needs it).
+class CsvCell {
+public:
+  CsvCell(const double x) : value_(x) {}
+  CsvCell(const int x) : value_(static_cast<double>(x)) {}
+  CsvCell(const std::int64_t x) : value_(static_cast<double>(x)) {}
+  CsvCell(const std::string_view s) : value_(s) {}
+  CsvCell(const char* s) : value_(std::string_view(s)) {}
+  CsvCell(const std::string& s) : value_(std::string_view(s)) {}
+  void write(std::ostream& out) const;
+
+private:
+  std::variant<double, std::string_view> value_;
+};
+
+/// A streaming CSV writer (RFC 4180): the header row at construction, then one row per call,
+/// written straight to the stream; nothing is kept, so memory does not grow with the rows.
+class CsvWriter {
+public:
+  /// Writes the header. Pre: at least one column (InvalidArgument).
+  CsvWriter(std::ostream& out, std::vector<std::string> columns);
+  /// Writes one row. Pre: cells.size() == number of columns (InvalidArgument).
+  void row(std::span<const CsvCell> cells);
+  void row(std::initializer_list<CsvCell> cells) { row(std::span(cells.begin(), cells.size())); }
+  [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
+  [[nodiscard]] std::size_t columns() const noexcept { return columns_.size(); }
+
+private:
+  std::ostream& out_;
+  std::vector<std::string> columns_;
+  std::size_t rows_ = 0;
+};
+
+// ---- JSON -----------------------------------------------------------------------------------
+
+/// A JSON value (RFC 8259): null, boolean, number (double), string, array or object. Objects
+/// keep their keys in insertion order. Non-finite numbers are written as null.
+class Json {
+public:
+  using Array = std::vector<Json>;
+  using Object = std::vector<std::pair<std::string, Json>>;
+
+  Json() = default;  ///< null
+  Json(std::nullptr_t) {}
+  Json(const bool b) : value_(b) {}
+  Json(const double x) : value_(x) {}
+  Json(const int x) : value_(static_cast<double>(x)) {}
+  Json(const std::int64_t x) : value_(static_cast<double>(x)) {}
+  Json(const std::size_t x) : value_(static_cast<double>(x)) {}
+  Json(std::string s) : value_(std::move(s)) {}
+  Json(const char* s) : value_(std::string(s)) {}
+  Json(Array a) : value_(std::move(a)) {}
+  Json(Object o) : value_(std::move(o)) {}
+
+  /// An array of numbers.
+  [[nodiscard]] static Json numbers(std::span<const double> xs);
+  /// An array of strings.
+  [[nodiscard]] static Json strings(std::span<const std::string> xs);
+
+  /// Appends key: value to an object (a null value becomes an empty object first).
+  /// Pre: this is an object or null (InvalidArgument).
+  Json& set(std::string key, Json value);
+  /// Appends to an array (null becomes an empty array first). Pre: array or null.
+  Json& push(Json value);
+
+  /// The text: compact when indent = 0, else pretty-printed with indent spaces per level.
+  [[nodiscard]] std::string dump(int indent = 2) const;
+
+private:
+  void write(std::string& out, int indent, int depth) const;
+  std::variant<std::nullptr_t, bool, double, std::string, Array, Object> value_{nullptr};
+};
+
+/// A JSON string literal with the escapes of RFC 8259 (", \, control characters).
+[[nodiscard]] std::string json_quote(std::string_view s);
+
+// ---- progress line --------------------------------------------------------------------------
+
+/// A progress line on a terminal: "t = 0.512 s  L = 0.466 m  dt = 1.2e-05 s  steps = 12034",
+/// redrawn in place at most every 0.2 s, first only after the run has taken 1 s (short runs
+/// print nothing). Disabled: nothing is ever written.
+class Progress {
+public:
+  using Clock = std::function<double()>;  ///< seconds since an arbitrary origin
+  /// enabled: normally `!quiet && stderr_is_terminal()`.
+  Progress(bool enabled, std::ostream& err);
+  /// As above with an injected clock (tests).
+  Progress(bool enabled, std::ostream& err, Clock clock);
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  Progress(Progress&&) = delete;
+  Progress& operator=(Progress&&) = delete;
+  ~Progress();
+
+  /// Reports the state after a step (t s, L m, dt s, steps so far).
+  void update(double t, double L, double dt, std::int64_t steps);
+  /// Ends the line (a newline) if anything was printed; idempotent.
+  void finish();
+  [[nodiscard]] bool printed() const noexcept { return printed_; }
+
+  [[nodiscard]] static bool stderr_is_terminal();
+
+private:
+  bool enabled_;
+  std::ostream& err_;
+  Clock clock_;
+  double started_;
+  double last_ = -1.0;
+  bool printed_ = false;
+  bool finished_ = false;
+};
+
+// ---- plots ----------------------------------------------------------------------------------
+
+enum class PlotKind {
+  history,         ///< tip deflection and L against time (history.csv: t, L, tip_y)
+  energy,          ///< energy against time (history.csv: t, energy)
+  loci,            ///< eigenvalue loci: real and imaginary parts against U (loci CSV)
+  work_precision,  ///< error against CPU time, log–log, one curve per method
+  checks,          ///< verification: |computed − published| / tolerance per check
+};
+
+[[nodiscard]] const char* to_string(PlotKind kind);
+
+struct PlotResult {
+  bool ok = false;
+  std::string message;  ///< why not, when !ok (the plotter's standard error)
+};
+
+struct PlotJob {
+  PlotKind kind = PlotKind::history;
+  std::filesystem::path csv;
+  std::filesystem::path png;
+};
+
+/// Draws each job's csv into its png (written atomically by the script) with tools/plot.py, in
+/// one Python process (matplotlib's start-up takes seconds). The interpreter is FLEXB_PYTHON
+/// from the environment, else the one found at configure time. A failure is returned, never
+/// thrown: a missing plot does not invalidate a result. Pre: jobs not empty.
+[[nodiscard]] PlotResult plot(std::span<const PlotJob> jobs);
+/// One plot.
+[[nodiscard]] PlotResult plot(PlotKind kind, const std::filesystem::path& csv,
+                              const std::filesystem::path& png);
+
+}  // namespace flexb::out

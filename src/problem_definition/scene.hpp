@@ -1,0 +1,261 @@
+// Module: problem definition (behaviour-hiding; see module-guide/MG.md and
+// interfaces/problem_definition.md). Secret: the format of a scene file — which TOML keys
+// exist, their defaults, their valid ranges and how the derived quantities and the effect set
+// follow from them.
+//
+// A scene is read and validated completely before any analysis starts. Every error is a
+// SceneError naming the file, the line, the key, the offending value and what was expected.
+// The contract for the keys is ../shared/brief/SCENES.md (v1); keys added here beyond it are
+// documented in interfaces/problem_definition.md.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace flexb::scene {
+
+/// Bad input in a scene file. what() reads
+///   "<file>:<line>: <key> = <value>; expected <expected>"
+/// (no ":<line>" when the error concerns the whole file, line() == 0).
+class SceneError : public std::runtime_error {
+public:
+  SceneError(std::string file, int line, std::string key, std::string value,
+             std::string expected);
+  /// A TOML syntax error: what() reads "<file>:<line>:<column>: TOML syntax error: <what>";
+  /// key() is "(syntax)", value() "column <column>", expected() "valid TOML: <what>".
+  [[nodiscard]] static SceneError syntax(std::string file, int line, int column,
+                                         std::string_view description);
+
+  [[nodiscard]] const std::string& file() const noexcept { return file_; }
+  [[nodiscard]] int line() const noexcept { return line_; }
+  [[nodiscard]] const std::string& key() const noexcept { return key_; }
+  [[nodiscard]] const std::string& value() const noexcept { return value_; }
+  [[nodiscard]] const std::string& expected() const noexcept { return expected_; }
+
+private:
+  SceneError(const std::string& message, std::string file, int line, std::string key,
+             std::string value, std::string expected);
+  std::string file_;
+  int line_;
+  std::string key_;
+  std::string value_;
+  std::string expected_;
+};
+
+// ---- [beam] -------------------------------------------------------------------------------
+
+enum class SectionShape { rectangle, circle, hollow_circle, hollow_rectangle };
+
+/// A cross section, SI (m). Only the members of its shape are meaningful:
+/// rectangle: width (b), thickness (h, in the bending plane); circle: diameter;
+/// hollow_circle: diameter, inner_diameter; hollow_rectangle: width, height (in the bending
+/// plane), wall.
+struct Section {
+  SectionShape shape = SectionShape::rectangle;
+  double width = 0.0;
+  double thickness = 0.0;
+  double height = 0.0;
+  double diameter = 0.0;
+  double inner_diameter = 0.0;
+  double wall = 0.0;
+};
+
+/// How ρA and EI were given.
+enum class BeamSource { direct, material_and_section };
+
+struct Beam {
+  BeamSource source = BeamSource::direct;
+  double rho_A = 0.0;    ///< ρA, kg/m (resolved)
+  double EI = 0.0;       ///< EI, N·m² (resolved)
+  int elements = 0;      ///< n ≥ 1, variable-domain elements on the protruding part
+  // Only for source == material_and_section:
+  std::string material;  ///< "aluminium", "steel" or "custom" (E and density given)
+  double E = 0.0;        ///< Young's modulus, Pa
+  double density = 0.0;  ///< kg/m³
+  Section section;
+  double area = 0.0;     ///< A, m²
+  double second_moment = 0.0;  ///< I, m⁴ (about the axis normal to the bending plane)
+};
+
+// ---- [axial] ------------------------------------------------------------------------------
+
+enum class Profile { polynomial, smooth_ramp, parabolic, perturbed };
+enum class Cause { root_force, acceleration_field };
+
+/// The prescribed protruding length L(t) (SCENES.md [axial]). Only the members of the profile
+/// are meaningful; the others stay 0.
+struct Axial {
+  Profile profile = Profile::polynomial;
+  double L0 = 0.0;       ///< m (polynomial, smooth-ramp, perturbed)
+  double v = 0.0;        ///< m/s (polynomial, perturbed)
+  double a = 0.0;        ///< m/s² (polynomial)
+  double c = 0.0;        ///< m, total extension of the smooth ramp
+  double tau = 0.0;      ///< s, duration of the smooth ramp
+  bool hold = false;     ///< smooth ramp: L stays at L0 + c after t = tau
+  double eta = 0.0;      ///< m/√s (parabolic)
+  double epsilon = 0.0;  ///< perturbation amplitude ε (perturbed), dimensionless
+  double omega = 0.0;    ///< perturbation frequency ω, rad/s (perturbed)
+  Cause cause = Cause::root_force;
+};
+
+// ---- [tip], [damping], [initial], [time], [stability], [pipe] ---------------------------
+
+enum class Support { free, pinned, clamped };
+
+struct Tip {
+  Support support = Support::free;
+  double mass = 0.0;                  ///< m̂, kg (resolved from mass_ratio when given)
+  std::optional<double> mass_ratio;   ///< when given: m̂ = mass_ratio · ρA · L(t_start)
+};
+
+enum class DampingModel { none, modal_ratios, yuh_young };
+
+struct Damping {
+  DampingModel model = DampingModel::none;
+  double xi1 = 0.0;  ///< ξ1 (modal_ratios), 0 ≤ ξ1 < 1
+  double xi2 = 0.0;  ///< ξ2 (modal_ratios), 0 ≤ ξ2 < 1
+};
+
+enum class InitialShape { tip_deflection, similarity_1 };
+
+struct Initial {
+  InitialShape shape = InitialShape::tip_deflection;
+  double tip_deflection = 0.0;  ///< m; 0 (the default) starts at rest, undeflected
+};
+
+enum class StepControl { adaptive, constant };
+
+struct Time {
+  double start = 0.0;            ///< s (key added beyond SCENES.md; required > 0 for parabolic)
+  double end = 0.0;              ///< s, > start
+  StepControl step = StepControl::adaptive;
+  double dt = 1.0e-6;            ///< s, initial (adaptive) or fixed (constant) step
+  double jerk_critical = 1.0e-5; ///< J_cr (App. C, Eqs. 46–50)
+  double output_interval = 0.0;  ///< s; 0: a history row every step
+};
+
+enum class Direction { extrusion, retraction };
+
+struct Stability {
+  double U_max = 0.0;  ///< upper end of the sweep of U (from 0)
+  Direction direction = Direction::extrusion;
+  double frozen_L = 0.0;  ///< m (beam scenes; 0 for pipe scenes)
+};
+
+enum class PipeSupports { pinned_pinned, clamped_clamped, clamped_free };
+
+struct Pipe {
+  PipeSupports supports = PipeSupports::pinned_pinned;
+  double beta = 0.0;  ///< β = M/(M+m), 0 ≤ β < 1
+  int elements = 0;
+};
+
+// ---- effects ------------------------------------------------------------------------------
+
+/// The effects of DESIGN.md "Effects" that a scene can call for (this round: planar beam,
+/// pipe). The model is built from this set and nothing else.
+enum class Effect : std::uint8_t {
+  axial_motion,       ///< m, k, k1, c2, ṁ, ċ2 (always, for a beam scene)
+  root_force_k2,      ///< k2: axial motion driven by a root force with L̈ ≢ 0
+  tip_mass,           ///< m(3,3) of the tip element and the tip-mass part of k2; m̂ > 0
+  tip_support,        ///< pinned or clamped tip: constraints at the tip node
+  physical_damping,   ///< C_p = α_c M + β_c K (modal ratios not both 0, or Yuh–Young)
+  fluid_flow,         ///< pipe conveying fluid
+};
+
+inline constexpr int kEffectCount = 6;
+
+/// The name of an effect as summary.json and scene-check print it ("root-force-k2", …).
+[[nodiscard]] const char* to_string(Effect effect);
+
+class EffectSet {
+public:
+  EffectSet() = default;
+  [[nodiscard]] bool has(const Effect e) const noexcept {
+    return (bits_ & (1U << static_cast<unsigned>(e))) != 0U;
+  }
+  void insert(const Effect e) noexcept { bits_ |= (1U << static_cast<unsigned>(e)); }
+  /// Names in the declaration order of Effect.
+  [[nodiscard]] std::vector<std::string> names() const;
+  [[nodiscard]] bool operator==(const EffectSet&) const = default;
+
+private:
+  unsigned bits_ = 0U;
+};
+
+// ---- the scene ----------------------------------------------------------------------------
+
+/// Quantities derived from the scene (all at t = time.start, 0 without [time]).
+struct Derived {
+  double t_start = 0.0;   ///< s
+  double L = 0.0;         ///< L(t_start), m
+  double L_dot = 0.0;     ///< L̇(t_start), m/s
+  double L_ddot = 0.0;    ///< L̈(t_start), m/s²
+  /// U = L L̇ √(ρA/EI) at t_start (Eq. 5.12 with v = L̇; for L = η√t: U = (η²/2)√(ρA/EI)).
+  double U = 0.0;
+  double tip_mass = 0.0;  ///< m̂, kg
+  double tip_mass_ratio = 0.0;  ///< m̂ / (ρA L(t_start))
+  double element_length = 0.0;  ///< l = L/n at t_start, m
+};
+
+/// A validated scene: a record (value type). Beam scenes have beam and axial; pipe scenes have
+/// pipe (and stability) only.
+struct Scene {
+  std::string file;   ///< the name errors use (path as given)
+  std::string title;
+  std::optional<Beam> beam;
+  std::optional<Axial> axial;
+  Tip tip;
+  Damping damping;
+  Initial initial;
+  std::optional<Time> time;
+  std::optional<Stability> stability;
+  std::optional<Pipe> pipe;
+  Derived derived;
+  EffectSet effects;
+  /// Line of every key and table read ("axial.L0" → 12; "axial" → the table's header line).
+  std::map<std::string, int, std::less<>> lines;
+
+  [[nodiscard]] bool is_pipe() const noexcept { return pipe.has_value(); }
+  /// The line of key, or of the nearest enclosing table that has one, 0 if none.
+  [[nodiscard]] int line_of(std::string_view key) const;
+  /// A SceneError about key (its line from `lines`).
+  [[nodiscard]] SceneError error(std::string_view key, std::string_view value,
+                                 std::string_view expected) const;
+};
+
+/// Largest accepted scene file, bytes. A scene is a few hundred bytes; 1 MiB leaves room for
+/// comments and refuses generated garbage before parsing it.
+inline constexpr std::uintmax_t kMaxSceneBytes = 1U << 20U;
+/// Largest accepted element count. The analyses use dense matrices: the first-order stability
+/// matrix D of n elements is 4n × 4n, i.e. 128 MB at n = 1000, and its dense eigen-solve takes
+/// minutes; the thesis never uses more than 20 elements.
+inline constexpr int kMaxElements = 1000;
+
+/// Reads, validates and resolves the scene in the file at path. Throws SceneError.
+[[nodiscard]] Scene read_scene_file(const std::filesystem::path& path);
+
+/// Reads, validates and resolves a scene from text; source_name is the file name errors use.
+/// Throws SceneError.
+[[nodiscard]] Scene read_scene(std::string_view text, std::string_view source_name);
+
+/// The resolved scene as TOML: every default filled in; the derived quantities and the effects
+/// as comments. Reading the result again gives an equal scene (up to `lines` and `file`).
+[[nodiscard]] std::string resolved_toml(const Scene& scene);
+
+[[nodiscard]] const char* to_string(Profile p);
+[[nodiscard]] const char* to_string(Cause c);
+[[nodiscard]] const char* to_string(Support s);
+[[nodiscard]] const char* to_string(DampingModel m);
+[[nodiscard]] const char* to_string(StepControl s);
+[[nodiscard]] const char* to_string(Direction d);
+[[nodiscard]] const char* to_string(PipeSupports s);
+[[nodiscard]] const char* to_string(SectionShape s);
+
+}  // namespace flexb::scene

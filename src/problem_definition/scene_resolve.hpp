@@ -1,0 +1,23 @@
+// Problem definition, internal: how the resolved quantities of a scene follow from its keys
+// (the kinematic profile, ρA and EI from material and section, the effect set). Not part of
+// the module's interface; the reader (scene.cpp) and the TOML writer use it.
+#pragma once
+
+#include "kinematic_parameters/kinematic_parameters.hpp"
+#include "problem_definition/scene.hpp"
+
+
+namespace flexb::scene {
+
+/// The profile object of the axial table (parameters already validated).
+[[nodiscard]] kin::AxialProfile make_profile(const Axial& axial);
+
+/// Fills E, density (built-in materials), area, second_moment, rho_A and EI of a beam given by
+/// material and section (material_properties, geometric_properties). Pre: the section's
+/// dimensions and the material's values already validated by the reader.
+void resolve_beam(Beam& beam);
+
+/// The effect set of DESIGN.md "Effects" that the scene calls for.
+[[nodiscard]] EffectSet effects_of(const Scene& scene);
+
+}  // namespace flexb::scene

@@ -1,0 +1,134 @@
+// Tests of the flexb command (requirements/functional/command.md, R-CLI).
+//
+// Test plan: the real binary is run as a subprocess on the shipped example scenes and on bad
+// arguments; each exit status (0, 1, 2) and each subcommand's --help is exercised. The shared
+// --quiet/--plot options are parsed in-process with CLI11.
+#include "flexb/command.hpp"
+#include "flexb_runner.hpp"
+#include "flexb_test_support.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace fs = std::filesystem;
+using flexb::testing::run_flexb;
+
+namespace {
+const fs::path kScenes = fs::path(FLEXB_SOURCE_DIR) / "scenes";
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+}  // namespace
+
+// @req R-CLI-1
+// --version names the build; --help lists the subcommands; each subcommand's --help shows an
+// example.
+TEST(FlexbCommand, VersionAndHelpWithExamples) {
+  const auto v = run_flexb({"--version"});
+  EXPECT_EQ(v.status, 0);
+  EXPECT_TRUE(contains(v.out, "flexb 0.1.0")) << v.out;
+  const auto h = run_flexb({"--help"});
+  EXPECT_EQ(h.status, 0);
+  for (const char* sub : {"scene-check", "verify"}) {
+    EXPECT_TRUE(contains(h.out, sub)) << sub << " missing from\n" << h.out;
+    const auto sh = run_flexb({sub, "--help"});
+    EXPECT_EQ(sh.status, 0) << sub;
+    EXPECT_TRUE(contains(sh.out, "Example:\n  flexb " + std::string(sub))) << sh.out;
+  }
+}
+
+// @req R-CLI-2
+// Bad arguments are exit status 2 with a message; never a crash.
+TEST(FlexbCommand, BadArgumentsExitTwo) {
+  const auto none = run_flexb({});
+  EXPECT_EQ(none.status, 2);
+  EXPECT_FALSE(none.err.empty());
+  const auto unknown = run_flexb({"fly"});
+  EXPECT_EQ(unknown.status, 2);
+  const auto option = run_flexb({"scene-check", "--no-such-option", "x.toml"});
+  EXPECT_EQ(option.status, 2);
+  const auto missing = run_flexb({"scene-check"});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_TRUE(contains(missing.err, "scene")) << missing.err;
+}
+
+// @req R-CLI-3
+// scene-check prints the resolved scene of every example: defaults, derived values, effects.
+TEST(FlexbCommand, SceneCheckPrintsTheResolvedScene) {
+  const auto r = run_flexb({"scene-check", (kScenes / "example-retraction.toml").string()});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "jerk_critical = 1e-05"));
+  EXPECT_TRUE(contains(r.out, "cause = \"root-force\""));
+  EXPECT_TRUE(contains(r.out, "#   U = L dL/dt sqrt(rho_A/EI) = -0.0260012"));
+  EXPECT_TRUE(contains(r.out, "# effects: axial-motion\n"));
+  const auto j = run_flexb({"scene-check", "--json", (kScenes / "example-damped-extrusion.toml").string()});
+  EXPECT_EQ(j.status, 0) << j.err;
+  EXPECT_TRUE(contains(j.out, "\"effects\": [\n    \"axial-motion\",\n    \"root-force-k2\",\n"
+                              "    \"tip-mass\",\n    \"physical-damping\"\n  ]"))
+      << j.out;
+  EXPECT_TRUE(contains(j.out, "\"tip_mass_ratio\": 0.1")) << j.out;
+  const auto p = run_flexb({"scene-check", "--json", (kScenes / "example-pipe.toml").string()});
+  EXPECT_EQ(p.status, 0) << p.err;
+  EXPECT_TRUE(contains(p.out, "\"fluid-flow\"")) << p.out;
+  EXPECT_FALSE(contains(p.out, "derived"));
+}
+
+// @req R-CLI-4
+// verify prints one line per check and a summary; exit status 0 when none fails.
+TEST(FlexbCommand, VerifyPrintsEveryCheck) {
+  const auto r = run_flexb({"verify"});
+  EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
+  EXPECT_TRUE(contains(r.out, "case  ")) << r.out;
+  EXPECT_TRUE(contains(r.out, " checks: ")) << r.out;
+  EXPECT_EQ(r.status == 0, contains(r.out, " 0 fail")) << "exit 1 exactly when a check fails";
+  const auto j = run_flexb({"verify", "--json"});
+  EXPECT_EQ(j.status, r.status);
+  EXPECT_TRUE(contains(j.out, "\"summary\"")) << j.out;
+  EXPECT_TRUE(contains(j.out, "\"version\": \"flexb 0.1.0")) << j.out;
+}
+
+// @req R-CLI-5
+// verify --report DIR writes the auditors' Markdown report (and the plot's data) atomically.
+TEST(FlexbCommand, VerifyWritesTheReport) {
+  const fs::path dir = fs::path(FLEXB_BINARY_DIR) / "verify-report-test";
+  fs::remove_all(dir);
+  const auto r = run_flexb({"verify", "--report", dir.string()});
+  EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
+  const std::string md = flexb::testing::slurp(dir / "report.md");
+  EXPECT_TRUE(contains(md, "# flexb verification report")) << md;
+  EXPECT_TRUE(contains(md, "- Build: flexb 0.1.0"));
+  EXPECT_TRUE(contains(md, "- Date: 20"));
+  EXPECT_TRUE(contains(md, "- Summary: "));
+  EXPECT_TRUE(fs::exists(dir / "checks.csv"));
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_NE(e.path().filename().string().front(), '.') << "a temporary left behind: " << e.path();
+  }
+}
+
+// @req R-CLI-7
+// --quiet and --plot[=FILE] parse as the analysis commands need them.
+TEST(FlexbCommand, AnalysisOptionsParse) {
+  const auto parse = [](std::vector<std::string> args) {
+    auto app = std::make_unique<CLI::App>("t");
+    auto opts = std::make_shared<flexb::cli::AnalysisOptions>();
+    opts->add_to(*app);
+    std::reverse(args.begin(), args.end());
+    app->parse(args);
+    return std::make_pair(std::move(app), opts);
+  };
+  const auto none = parse({});
+  EXPECT_FALSE(none.second->quiet());
+  EXPECT_FALSE(none.second->plot());
+  const auto plain = parse({"--plot", "--quiet"});
+  EXPECT_TRUE(plain.second->quiet());
+  EXPECT_FALSE(plain.second->progress());
+  EXPECT_TRUE(plain.second->plot());
+  EXPECT_EQ(plain.second->plot_file(), "");
+  const auto file = parse({"--plot=out/loci.png"});
+  EXPECT_TRUE(file.second->plot());
+  EXPECT_EQ(file.second->plot_file(), "out/loci.png");
+  CLI::App app("x");
+  flexb::cli::set_example(app, "flexb x");
+  EXPECT_TRUE(contains(app.get_footer(), "Example:\n  flexb x"));
+  EXPECT_TRUE(contains(flexb::cli::version(), "flexb 0.1.0"));
+}

@@ -1,0 +1,240 @@
+// Driver test of the output module (interfaces/output.md).
+//
+// Test plan: the atomic file is checked at each stage (before commit the target does not exist
+// or keeps its old content; after commit it has the new one; an abandoned file leaves nothing);
+// CSV and JSON against hand-written expected text, including every character that needs
+// quoting or escaping, and doubles chosen so that a 15-digit format would not read back
+// (0.1 + 0.2, 1/3, denormals, ±max); the progress line with an injected clock on both sides of
+// its 1 s quiet period and 0.2 s redraw interval; each plot kind on a small CSV, checking
+// that a PNG (its signature) appears.
+#include "output/output.hpp"
+
+#include "contracts/contracts.hpp"
+#include "flexb_test_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace fs = std::filesystem;
+namespace out = flexb::out;
+
+namespace {
+
+const fs::path kDir = fs::path(FLEXB_BINARY_DIR) / "output-test";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t files_in(const fs::path& dir) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) {
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+// @req R-OUT-1
+// Nothing appears under the target's name before commit; abandoning leaves no file at all;
+// commit replaces an existing file.
+TEST(AtomicFile, TargetAppearsOnlyOnCommit) {
+  const fs::path dir = kDir / "atomic";
+  fs::remove_all(dir);
+  const fs::path target = dir / "sub" / "summary.json";
+  {
+    out::AtomicFile f(target);
+    f.stream() << "{\"status\": \"running\"}";
+    EXPECT_FALSE(fs::exists(target));
+    EXPECT_TRUE(fs::exists(f.temporary()));
+    EXPECT_EQ(f.temporary().parent_path(), target.parent_path());
+    EXPECT_EQ(f.target(), target);
+  }  // abandoned: an interrupted run
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_EQ(files_in(dir / "sub"), 0U) << "the temporary must be removed";
+  {
+    out::AtomicFile f(target);
+    f.stream() << "first";
+    f.commit();
+  }
+  EXPECT_EQ(slurp(target), "first");
+  out::write_file_atomically(target, "second");
+  EXPECT_EQ(slurp(target), "second");
+  EXPECT_EQ(files_in(dir / "sub"), 1U);
+}
+
+// @req R-OUT-1
+// A file that cannot be created is an OutputError naming it.
+TEST(AtomicFile, UnwritableTargetIsAnError) {
+  const fs::path dir = kDir / "unwritable";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path blocker = dir / "a-file";
+  out::write_file_atomically(blocker, "x");
+  EXPECT_TRUE(flexb::testing::throws_with<out::OutputError>(
+      [&] { out::AtomicFile f(blocker / "deeper" / "inside.csv"); }, "a-file"));
+  EXPECT_TRUE(flexb::testing::throws_with<out::OutputError>(
+      [&] { out::AtomicFile f(blocker / "inside.csv"); }, "cannot create"));
+  // A non-empty directory in the way of the rename.
+  fs::create_directories(dir / "taken" / "x");
+  EXPECT_TRUE(flexb::testing::throws_with<out::OutputError>(
+      [&] { out::write_file_atomically(dir / "taken", "y"); }, "cannot rename"));
+}
+
+// @req R-OUT-2
+// Header and rows in RFC 4180 form; each row reaches the stream when row() returns (nothing is
+// held back, so memory does not grow with the number of rows).
+TEST(CsvWriter, StreamsRowsWithQuoting) {
+  std::ostringstream s;
+  out::CsvWriter w(s, {"method", "t", "note"});
+  EXPECT_EQ(s.str(), "method,t,note\n");
+  w.row({"newmark", 0.1, "plain"});
+  EXPECT_EQ(s.str(), "method,t,note\nnewmark,0.1,plain\n");
+  w.row({"a,b", 1, "say \"hi\"\nbye"});
+  EXPECT_EQ(s.str(), "method,t,note\nnewmark,0.1,plain\n\"a,b\",1,\"say \"\"hi\"\"\nbye\"\n");
+  const std::string note = "m";
+  w.row({note, std::int64_t{3}, std::nan("")});
+  EXPECT_EQ(w.rows(), 3U);
+  EXPECT_EQ(w.columns(), 3U);
+  EXPECT_NE(s.str().find("m,3,nan\n"), std::string::npos);
+  EXPECT_THROW(w.row({1.0}), flexb::InvalidArgument);
+  EXPECT_THROW(out::CsvWriter(s, {}), flexb::InvalidArgument);
+}
+
+// @req R-OUT-3
+// Doubles are written in the shortest form that reads back exactly.
+TEST(Json, DoublesRoundTrip) {
+  const std::vector<double> values{0.1 + 0.2, 1.0 / 3.0, 4.9406564584124654e-324,
+                                   -1.7976931348623157e308, 6.02214076e23, -0.0, 1e-300,
+                                   123456789.0};
+  for (const double x : values) {
+    const std::string text = out::format_double(x);
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), x) << text;
+  }
+  EXPECT_EQ(out::format_double(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(out::format_double(2.0), "2");
+  EXPECT_EQ(out::format_double(std::nan("")), "nan");
+  EXPECT_EQ(out::format_double(INFINITY), "inf");
+  EXPECT_EQ(out::format_double(-INFINITY), "-inf");
+}
+
+// @req R-OUT-3
+// Strings are escaped (RFC 8259), objects keep insertion order, non-finite numbers are null.
+TEST(Json, EscapesAndStructure) {
+  EXPECT_EQ(out::json_quote("a\"b\\c\n\t\r\b\f\x01 \xc3\xa9"),
+            "\"a\\\"b\\\\c\\n\\t\\r\\b\\f\\u0001 \xc3\xa9\"");
+  out::Json doc;
+  doc.set("status", "completed")
+      .set("steps", std::size_t{12})
+      .set("ok", true)
+      .set("none", nullptr)
+      .set("nan", std::nan(""))
+      .set("n", std::int64_t{-3})
+      .set("empty_list", out::Json::Array{})
+      .set("empty_object", out::Json::Object{});
+  const std::vector<double> xs{1.5, 2.0};
+  doc.set("frequencies_rad_s", out::Json::numbers(xs));
+  const std::vector<std::string> names{"axial-motion", "tip-mass"};
+  doc.set("effects", out::Json::strings(names));
+  EXPECT_EQ(doc.dump(0),
+            "{\"status\":\"completed\",\"steps\":12,\"ok\":true,\"none\":null,\"nan\":null,"
+            "\"n\":-3,\"empty_list\":[],\"empty_object\":{},\"frequencies_rad_s\":[1.5,2],"
+            "\"effects\":[\"axial-motion\",\"tip-mass\"]}");
+  out::Json list;
+  list.push(1).push(false);
+  EXPECT_EQ(list.dump(2), "[\n  1,\n  false\n]");
+  out::Json nested;
+  nested.set("a", std::move(list));
+  EXPECT_EQ(nested.dump(1), "{\n \"a\": [\n  1,\n  false\n ]\n}");
+  out::Json number = 1.0;
+  EXPECT_THROW(number.set("k", 1), flexb::InvalidArgument);
+  EXPECT_THROW(number.push(1), flexb::InvalidArgument);
+}
+
+// @req R-OUT-4
+// Quiet for the first second, then at most one redraw per 0.2 s; a newline at the end; nothing
+// at all when disabled (--quiet or not a terminal).
+TEST(Progress, QuietThenThrottledThenFinished) {
+  double now = 0.0;
+  std::ostringstream err;
+  {
+    out::Progress p(true, err, [&] { return now; });
+    now = 0.5;
+    p.update(0.1, 1.0, 1e-3, 10);
+    EXPECT_EQ(err.str(), "") << "a run shorter than a second prints nothing";
+    now = 1.2;
+    p.update(0.2, 1.1, 2e-3, 20);
+    EXPECT_NE(err.str().find("t = 0.2 s  L = 1.1 m  dt = 0.002 s  steps = 20"), std::string::npos)
+        << err.str();
+    const std::size_t length = err.str().size();
+    now = 1.3;
+    p.update(0.3, 1.2, 2e-3, 30);
+    EXPECT_EQ(err.str().size(), length) << "redrawn at most every 0.2 s";
+    now = 1.5;
+    p.update(0.4, 1.3, 2e-3, 40);
+    EXPECT_GT(err.str().size(), length);
+    EXPECT_TRUE(p.printed());
+    p.finish();
+    p.finish();
+  }
+  const std::string text = err.str();
+  EXPECT_EQ(text.back(), '\n');
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1);
+  std::ostringstream quiet;
+  {
+    out::Progress p(false, quiet);
+    p.update(1.0, 1.0, 1.0, 1);
+  }
+  EXPECT_EQ(quiet.str(), "");
+  (void)out::Progress::stderr_is_terminal();  // either answer is valid; it must not fail
+}
+
+// @req R-OUT-5
+// Every plot kind draws a PNG from a small CSV; bad data is a returned failure, not a throw.
+TEST(Plot, EveryKindDrawsAPng) {
+  const fs::path dir = kDir / "plots";
+  fs::create_directories(dir);
+  const auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
+  write(dir / "history.csv", "t,L,tip_y,energy,dt\n0,1,0.01,1e-3,1e-4\n0.5,1.1,-0.005,9e-4,1e-4\n"
+                             "1,1.2,0.002,8e-4,1e-4\n");
+  write(dir / "loci.csv", "U,re_1,im_1,re_2,im_2\n0,0,8,0,50\n1,0,7,0,49\n2,0.1,0,-0.1,0\n");
+  write(dir / "wp.csv",
+        "method,elements,tolerance,steps,cpu_seconds,error\n"
+        "newmark-adaptive,4,1e-4,100,0.01,1e-3\nnewmark-adaptive,4,1e-5,300,0.03,1e-4\n"
+        "newmark-constant,4,0,1000,0.1,1e-4\nnewmark-constant,4,0,3000,0.3,1e-5\n");
+  write(dir / "checks.csv",
+        "id,verdict,published,computed,tolerance,error_over_tolerance\n"
+        "T5.1/U1,pass,4.0102,4.0103,0.001,0.1\nT5.4/U5,known disagreement,29.57,29.45,0.01,12\n");
+  const std::vector<std::pair<out::PlotKind, std::string>> kinds{
+      {out::PlotKind::history, "history.csv"},
+      {out::PlotKind::energy, "history.csv"},
+      {out::PlotKind::loci, "loci.csv"},
+      {out::PlotKind::work_precision, "wp.csv"},
+      {out::PlotKind::checks, "checks.csv"}};
+  std::vector<out::PlotJob> jobs;
+  for (const auto& [kind, csv] : kinds) {
+    jobs.push_back({kind, dir / csv, dir / (std::string(out::to_string(kind)) + ".png")});
+    fs::remove(jobs.back().png);
+  }
+  const out::PlotResult r = out::plot(jobs);  // one Python start-up for all five
+  EXPECT_TRUE(r.ok) << r.message;
+  for (const auto& job : jobs) {
+    ASSERT_TRUE(fs::exists(job.png)) << job.png;
+    EXPECT_EQ(slurp(job.png).substr(1, 3), "PNG");
+  }
+  EXPECT_THROW((void)out::plot(std::span<const out::PlotJob>{}), flexb::InvalidArgument);
+  write(dir / "bad.csv", "x,y\n1,2\n");
+  const out::PlotResult bad = out::plot(out::PlotKind::history, dir / "bad.csv", dir / "bad.png");
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.message.find("column 't' missing"), std::string::npos) << bad.message;
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+}

@@ -1,0 +1,154 @@
+#!/usr/bin/env python3
+"""Plots of flexb's outputs (called by the flexb command; matplotlib, Agg backend).
+
+Usage: plot.py KIND CSV PNG [KIND CSV PNG ...]   (several plots, one start-up of matplotlib)
+  history         history.csv (t, L, tip_y, ...): tip deflection and L against time
+  energy          history.csv (t, energy, ...): total energy against time
+  loci            loci CSV (U, then pairs re_1, im_1, re_2, im_2, ...): eigenvalue loci,
+                  real and imaginary parts against U
+  work-precision  work-precision.csv (method, elements, tolerance, steps, cpu_seconds, error):
+                  error against CPU time, log-log, one curve per method (and element count)
+  checks          checks.csv of flexb verify --report: |computed - published| / tolerance
+The PNG is written to a temporary name and renamed, so a failed plot leaves no file.
+Exit status: 0 drawn, 1 bad data, 2 bad usage.
+"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        raise ValueError(f"{path}: empty file")
+    return rows[0], rows[1:]
+
+
+def column(header, rows, name):
+    if name not in header:
+        raise ValueError(f"column {name!r} missing (have: {', '.join(header)})")
+    i = header.index(name)
+    return [float(r[i]) for r in rows]
+
+
+def history(header, rows, fig):
+    t = column(header, rows, "t")
+    ax1 = fig.add_subplot(2, 1, 1)
+    ax1.plot(t, column(header, rows, "tip_y"), color="tab:blue")
+    ax1.set_ylabel("tip deflection y(L) [m]")
+    ax1.grid(True, alpha=0.3)
+    ax1.set_title("Tip deflection and protruding length")
+    ax2 = fig.add_subplot(2, 1, 2, sharex=ax1)
+    ax2.plot(t, column(header, rows, "L"), color="tab:orange")
+    ax2.set_ylabel("protruding length L [m]")
+    ax2.set_xlabel("time t [s]")
+    ax2.grid(True, alpha=0.3)
+
+
+def energy(header, rows, fig):
+    t = column(header, rows, "t")
+    ax = fig.add_subplot(1, 1, 1)
+    ax.plot(t, column(header, rows, "energy"), color="tab:green")
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("total energy [J]")
+    ax.set_title("Total energy (Eq. 4.5)")
+    ax.grid(True, alpha=0.3)
+
+
+def loci(header, rows, fig):
+    U = column(header, rows, header[0])
+    ax_re = fig.add_subplot(2, 1, 1)
+    ax_im = fig.add_subplot(2, 1, 2, sharex=ax_re)
+    for j in range(1, len(header) - 1, 2):
+        re = [float(r[j]) for r in rows]
+        im = [float(r[j + 1]) for r in rows]
+        ax_re.plot(U, re, ".", markersize=2)
+        ax_im.plot(U, im, ".", markersize=2)
+    ax_re.axhline(0.0, color="black", linewidth=0.8)
+    ax_re.set_ylabel("Re(eigenvalue)")
+    ax_re.set_title("Eigenvalue loci")
+    ax_im.set_ylabel("Im(eigenvalue)")
+    ax_im.set_xlabel("non-dimensional velocity U")
+    for ax in (ax_re, ax_im):
+        ax.grid(True, alpha=0.3)
+
+
+def work_precision(header, rows, fig):
+    ax = fig.add_subplot(1, 1, 1)
+    im, ie = header.index("method"), header.index("elements")
+    ic, ir = header.index("cpu_seconds"), header.index("error")
+    curves = {}
+    for r in rows:
+        curves.setdefault(f"{r[im]}, {r[ie]} elements", []).append((float(r[ic]), float(r[ir])))
+    for label, pts in sorted(curves.items()):
+        pts = [p for p in sorted(pts) if p[0] > 0 and p[1] > 0]
+        if pts:
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label)
+    ax.set_xlabel("CPU time [s]")
+    ax.set_ylabel("error")
+    ax.set_title("Work-precision: what accuracy costs")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize="small")
+
+
+def checks(header, rows, fig):
+    ids = [r[header.index("id")] for r in rows]
+    verdicts = [r[header.index("verdict")] for r in rows]
+    ratio = [float(r[header.index("error_over_tolerance")]) for r in rows]
+    shown = [min(x, 10.0) if math.isfinite(x) else 10.0 for x in ratio]
+    colours = {"pass": "tab:green", "FAIL": "tab:red", "known disagreement": "tab:orange"}
+    ax = fig.add_subplot(1, 1, 1)
+    ax.barh(range(len(ids)), shown, color=[colours.get(v, "grey") for v in verdicts])
+    ax.axvline(1.0, color="black", linestyle="--", linewidth=1, label="tolerance")
+    ax.set_yticks(range(len(ids)))
+    ax.set_yticklabels(ids, fontsize=6 if len(ids) > 40 else 8)
+    ax.invert_yaxis()
+    ax.set_xlabel("|computed - published| / tolerance (clipped at 10)")
+    ax.set_title("Verification checks (green pass, orange known disagreement, red fail)")
+    ax.legend(fontsize="small")
+
+
+KINDS = {"history": history, "energy": energy, "loci": loci,
+         "work-precision": work_precision, "checks": checks}
+
+
+def main(argv):
+    jobs = [argv[i:i + 3] for i in range(1, len(argv), 3)]
+    if not jobs or any(len(j) != 3 or j[0] not in KINDS for j in jobs):
+        print(__doc__, file=sys.stderr)
+        return 2
+    status = 0
+    for kind, csv_path, png in jobs:
+        status = max(status, draw(kind, csv_path, png))
+    return status
+
+
+def draw(kind, csv_path, png):
+    try:
+        header, rows = read(csv_path)
+        if not rows:
+            raise ValueError(f"{csv_path}: no data rows")
+        height = 4.0 + (0.15 * len(rows) if kind == "checks" else 2.0)
+        fig = plt.figure(figsize=(8.0, min(height, 40.0)))
+        KINDS[kind](header, rows, fig)
+        fig.tight_layout()
+        tmp = os.path.join(os.path.dirname(os.path.abspath(png)),
+                           "." + os.path.basename(png) + f".tmp-{os.getpid()}.png")
+        fig.savefig(tmp, dpi=120)
+        plt.close(fig)
+        os.replace(tmp, png)
+    except (OSError, ValueError, IndexError) as e:
+        print(f"plot.py {kind}: {e}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
