@@ -1,7 +1,8 @@
 # The flexb command (main program). Every src/flexb/cmd_<name>.cpp is a subcommand: it defines
 # flexb::cli::register_<name>(CLI::App&) and is found here; see README.md in this folder.
 # The modules the main program uses (module-guide/MG.md): add yours to this list.
-set(flexb_main_uses problem_definition output verification_catalogue contracts)
+set(flexb_main_uses problem_definition output verification_catalogue dynamic_equations data_base
+                    linear_algebra contracts)
 
 file(GLOB flexb_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 list(SORT flexb_commands)
@@ -28,10 +29,10 @@ std::vector<Registration> register_all(CLI::App& app) {
 }  // namespace flexb::cli
 " @ONLY)
 
-find_package(Git QUIET)
+find_program(flexb_git_executable git)  # git is a Debian package of tools/setup
 set(flexb_commit "unknown commit")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} describe --always --dirty
+if(flexb_git_executable)
+  execute_process(COMMAND ${flexb_git_executable} -C ${PROJECT_SOURCE_DIR} describe --always --dirty
                   OUTPUT_VARIABLE flexb_git OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
                   RESULT_VARIABLE flexb_git_failed)
   if(NOT flexb_git_failed AND flexb_git)

@@ -1,6 +1,7 @@
 flexb_module(NAME problem_definition
-             SOURCES scene.cpp resolve.cpp write.cpp
-             USES material_properties geometric_properties payload_properties kinematic_parameters contracts
+             SOURCES scene.cpp resolve.cpp write.cpp model.cpp
+             USES data_base material_properties geometric_properties payload_properties kinematic_parameters
+                  contracts
              EXTERNAL tomlplusplus::tomlplusplus)
 
 # libFuzzer target of the scene reader (preset fuzz, clang): tools/check stage 5 runs it.

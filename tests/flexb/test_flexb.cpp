@@ -7,7 +7,10 @@
 #include "flexb_runner.hpp"
 #include "flexb_test_support.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -29,7 +32,7 @@ TEST(FlexbCommand, VersionAndHelpWithExamples) {
   EXPECT_TRUE(contains(v.out, "flexb 0.1.0")) << v.out;
   const auto h = run_flexb({"--help"});
   EXPECT_EQ(h.status, 0);
-  for (const char* sub : {"scene-check", "verify"}) {
+  for (const char* sub : {"scene-check", "verify", "modes"}) {
     EXPECT_TRUE(contains(h.out, sub)) << sub << " missing from\n" << h.out;
     const auto sh = run_flexb({sub, "--help"});
     EXPECT_EQ(sh.status, 0) << sub;
@@ -103,6 +106,39 @@ TEST(FlexbCommand, VerifyWritesTheReport) {
   for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_NE(e.path().filename().string().front(), '.') << "a temporary left behind: " << e.path();
   }
+}
+
+// @req R-CLI-6
+// modes --json: ω_n of the clamped-free beam against (β_nL)²√(EI/ρA)/L² (β_1L = 1.875104069;
+// 10 elements are within 1e-6 relative, the element's discretisation error, issue 3), f = ω/2π;
+// with modal ratios (ξ1, ξ2) the first two modes have exactly those ratios (Rayleigh fit,
+// round-off of the eigen-solve: 1e-9).
+TEST(FlexbCommand, ModesPrintsTheNaturalFrequencies) {
+  const fs::path scene = fs::path(FLEXB_BINARY_DIR) / "modes-test.toml";
+  const std::string beam = "[beam]\nrho_A = 0.018389\nEI = 0.098288\nelements = 10\n"
+                           "[axial]\nprofile = \"polynomial\"\nL0 = 1.0\n";
+  std::ofstream(scene) << beam;
+  const auto r = run_flexb({"modes", scene.string(), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto first = [&](const std::string& text, const std::string& key) {
+    const std::size_t at = text.find("\"" + key + "\": [");
+    EXPECT_NE(at, std::string::npos) << key << " missing from " << text;
+    return at == std::string::npos ? 0.0 : std::strtod(text.c_str() + text.find('[', at) + 1, nullptr);
+  };
+  const double omega1 = 1.875104069 * 1.875104069 * std::sqrt(0.098288 / 0.018389);
+  EXPECT_TRUE(flexb::testing::near(first(r.out, "frequencies_rad_s"), omega1, 1e-6));
+  EXPECT_TRUE(flexb::testing::near(first(r.out, "frequencies_hz"), omega1 / (2.0 * std::acos(-1.0)), 1e-6));
+  EXPECT_FALSE(contains(r.out, "damping_ratios"));
+  std::ofstream(scene) << beam << "[damping]\nmodal_ratios = [0.01499, 0.01533]\n";
+  const auto d = run_flexb({"modes", scene.string(), "--json"});
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_TRUE(flexb::testing::near(first(d.out, "damping_ratios"), 0.01499, 1e-9));
+  const auto table = run_flexb({"modes", scene.string()});
+  EXPECT_EQ(table.status, 0);
+  EXPECT_TRUE(contains(table.out, "damping ratio")) << table.out;
+  const auto pipe = run_flexb({"modes", (kScenes / "example-pipe.toml").string()});
+  EXPECT_EQ(pipe.status, 2);
+  EXPECT_TRUE(contains(pipe.err, "flexb modes does not treat pipes")) << pipe.err;
 }
 
 // @req R-CLI-7
