@@ -275,11 +275,13 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
     // Accept.
     const State& before = current;
     double next_dt = dt;
+    bool at_growth_limit = false;
     if (!clipped) {
       switch (options.control) {
         case StepControl::constant: break;
         case StepControl::jerk: {
           double factor = jerk_factor(before, trial, h, options.jerk_critical);
+          at_growth_limit = factor >= options.max_factor;
           factor = std::clamp(factor, 1.0 / options.max_factor, options.max_factor);
           if (options.no_reversal &&
               ((factor > 1.0 && last_change < 0) || (factor < 1.0 && last_change > 0))) {
@@ -291,7 +293,9 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
         }
         case StepControl::error: {
           double factor = err > 0.0 ? 0.9 * std::cbrt(options.tolerance / err) : 2.0;
-          factor = std::clamp(factor, 0.2, std::min(2.0, options.max_factor));
+          const double growth_limit = std::min(2.0, options.max_factor);
+          at_growth_limit = factor >= growth_limit;
+          factor = std::clamp(factor, 0.2, growth_limit);
           if (rejected_last) {
             factor = std::min(factor, 1.0);
           }
@@ -310,8 +314,8 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
       if (!start_phase) {
         dt_min_after = std::min(dt_min_after, h);
       }
-      if (next_dt <= h) {
-        start_phase = false;
+      if (!at_growth_limit) {
+        start_phase = false;  // the next step is the first one the rule chose freely
       }
     }
     summary.error_estimate += err;

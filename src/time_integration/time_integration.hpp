@@ -115,8 +115,10 @@ struct Summary {
   double dt_min = 0.0;        ///< smallest accepted step (the final step shortened to land on
                               ///< t_end is not counted unless it is the only one)
   double dt_max = 0.0;        ///< largest accepted step
-  double dt_min_after_start = 0.0;  ///< smallest accepted step after the initial growth phase
-                                    ///< (after the first step that was not an increase)
+  double dt_min_after_start = 0.0;  ///< smallest accepted step after the start-up ramp: the
+                                    ///< initial step and the steps that followed it at the
+                                    ///< growth limit (×max_factor) are left out; the thesis's
+                                    ///< Table 1 Δt_min reads this way (see MIS)
   double error_estimate = 0.0;      ///< Σ of the local estimates ‖e_n‖∞ / S (a global bound)
   double max_local_error = 0.0;     ///< largest ‖e_n‖∞ / S
   double cpu_seconds = 0.0;   ///< processor time of the run

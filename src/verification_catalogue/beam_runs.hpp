@@ -1,0 +1,128 @@
+// Verification catalogue: the thesis's Chapter 4 runs as data, and how one is run.
+// Secret (part of the catalogue's): which beam, profile, damping, initial state and step control
+// each published run used, and how a run's history is reduced to the quantities the text
+// reports (tip deflection, energy, invariant balances, step counts).
+//
+// Used by chapter4.cpp (flexb verify), verification/integration (the tests), bench/ and the
+// `flexb run` command (which turns a scene into a BeamCase).
+#pragma once
+
+#include "data_base/data_base.hpp"
+#include "dynamic_equations/beam_system.hpp"
+#include "kinematic_parameters/kinematic_parameters.hpp"
+#include "linear_algebra/linear_algebra.hpp"
+#include "time_integration/time_integration.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace flexb::verify {
+
+/// Yuh & Young's aluminium strip (DESIGN.md "Beam data the text lacks"): ρA in kg/m and EI in
+/// N·m² with EI/ρA = 5.345 m⁴/s² (from (5.13) and Table 5.2) and ρA from Table 6.4's tip mass.
+inline constexpr double kYuhYoungRhoA = 0.018389;
+inline constexpr double kYuhYoungEI = 0.098288;
+
+enum class InitialKind {
+  tip_load,      ///< the static shape of a tip load at L(t_start), scaled to tip_deflection
+  similarity_1,  ///< the first similarity mode S_1 of the FE model (parabolic profile)
+};
+
+/// One planar beam run.
+struct BeamCase {
+  std::string id;                 ///< e.g. "TC1"
+  double rho_A = kYuhYoungRhoA;   ///< kg/m
+  double EI = kYuhYoungEI;        ///< N·m²
+  int elements = 4;
+  kin::AxialProfile profile = kin::polynomial(1.0, 0.0, 0.0);
+  db::Cause cause = db::Cause::root_force;
+  double tip_mass = 0.0;          ///< kg
+  db::DampingSpec damping;        ///< none unless set
+  InitialKind initial = InitialKind::tip_load;
+  double tip_deflection = 0.024;  ///< m (tip_load); the largest nodal component (similarity_1)
+  double t_start = 0.0;           ///< s
+  double t_end = 1.0;             ///< s
+};
+
+/// The model of a case (effects implied by its values).
+[[nodiscard]] db::Model make_model(const BeamCase& c);
+
+/// Y of the static tip-load shape of the stationary beam at length L, scaled so that the tip
+/// deflection is tip_deflection (m). Solved from K Y = e_tip (nodally exact for cubic elements).
+[[nodiscard]] la::Vector tip_load_shape(const db::Model& model, double L, double tip_deflection);
+
+/// The first similarity pair of an FE model for L = η√t (acceleration field, no damping):
+/// U_1 where det K_eq vanishes at a frozen instant (Sec. 5.5, Table 5.10), found by TOMS 748 on
+/// det K_eq(U) in (0, 2π), and S_1 its null vector (Y-space at L = 1 m), scaled so that its
+/// largest |component| is 1 and its tip deflection positive.
+struct SimilarityPair {
+  double U = 0.0;     ///< U_1 = (η²/2)√(ρA/EI)
+  double eta = 0.0;   ///< η, m/√s
+  la::Vector S;       ///< over the free DOFs
+};
+[[nodiscard]] SimilarityPair first_similarity_pair(int elements, double rho_A, double EI);
+
+/// The exact solution of the FE equations for L = η√t (acceleration field, no damping). With
+/// slopes scaled by the element length, z = [y_i, l θ_i], and τ = ln L, the equations
+/// M Ÿ + C_eq Ẏ + K_eq Y = 0 have constant coefficients: with g = L̇/L, Y = D z
+/// (D = diag(1, 1/l) per node), P the projector on the slope DOFs,
+///   g² M D z'' + [M D (ġ − 2g²P) + g C D] z' + [(g² − ġ) M D P − g C D P + K D] z = 0,
+/// and for the parabolic profile ġ = −2g², so that after division by g² (all terms scale
+/// alike) the first-order generator G of w = [z; z'] does not depend on L. Then
+/// w(τ) = exp(G (τ − τ_0)) w_0 (a matrix exponential).
+struct SimilarityExact {
+  la::Matrix generator;  ///< G (2n × 2n), per unit τ
+  la::Vector w0;         ///< [z; z'] at L0
+  double L0 = 1.0;       ///< m
+  la::Index tip = 0;     ///< index of the tip deflection in z
+};
+/// G at protruding length L for the model of `elements` elements and the parameter η.
+[[nodiscard]] la::Matrix similarity_generator(int elements, double rho_A, double EI, double eta,
+                                              double L);
+/// The exact solution started at L0 from Y0 with Ẏ = 0.
+[[nodiscard]] SimilarityExact similarity_exact(int elements, double rho_A, double EI, double eta,
+                                               double L0, const la::Vector& y0);
+/// The exact tip deflection at each length in Ls (ascending, ≥ L0), m.
+[[nodiscard]] std::vector<double> similarity_exact_tip(const SimilarityExact& e,
+                                                       const std::vector<double>& Ls);
+
+/// The initial state (Y, Ẏ) of a case: Ẏ = 0.
+[[nodiscard]] la::Vector initial_deflection(const BeamCase& c, const db::Model& model);
+
+/// What the run reports at each history row.
+struct RunRow {
+  const integ::Sample& sample;
+  double L;       ///< m
+  double tip_y;   ///< m
+  double energy;  ///< J, (4.5)
+};
+using RowObserver = std::function<void(const RunRow&)>;
+
+/// A finished run's reductions.
+struct RunResult {
+  integ::Summary summary;
+  double tip_start = 0.0;      ///< m
+  double max_tip_deviation = 0.0;  ///< max |y_tip(t) − y_tip(t_start)|, m
+  double max_abs_tip = 0.0;    ///< m
+  std::vector<double> tip_crossings;  ///< times of the tip's zero crossings (for periods), s
+};
+
+/// The options of the thesis's jerk-adaptive Newmark (App. C: α = 1/4, δ = 1/2, Δt_0 = 1e-6 s,
+/// J_cr = 1e-5) over [t_start, t_end] of the case.
+[[nodiscard]] integ::Options thesis_options(const BeamCase& c);
+
+/// Runs a case; every accepted state (or every output_interval) is offered to observer.
+[[nodiscard]] RunResult run_case(const BeamCase& c, const integ::Options& options,
+                                 const RowObserver& observer = {});
+
+/// Yuh & Young's test cases 1–4 (Table 4.1): L = L0 + vt + at²/2, 1.4 s, root force, their
+/// modal damping (5.13) when damped, 0.024 m initial tip deflection (Sec. 6.7.2).
+/// Pre: 1 ≤ k ≤ 4.
+[[nodiscard]] BeamCase yuh_young_test_case(int k, bool damped, int elements = 4);
+/// Simulations 1, 3, 5, 7 (Table 4.2): L = L0 + (c/τ)(t − τ/(2π) sin 2πt/τ) over one τ.
+/// Pre: k ∈ {1, 3, 5, 7}.
+[[nodiscard]] BeamCase yuh_young_simulation(int k, bool damped, int elements = 4);
+
+}  // namespace flexb::verify
