@@ -68,8 +68,8 @@ SimilarityPair first_similarity_pair(const int elements, const double rho_A, con
   double b = a;
   double fb = fa;
   bool bracketed = false;
-  for (int i = 1; i <= 200 && !bracketed; ++i) {
-    b = 0.05 + (kTwoPi - 0.05) * i / 200.0;
+  for (int i = 1; i <= 40 && !bracketed; ++i) {
+    b = 0.05 + (kTwoPi - 0.05) * i / 40.0;
     fb = det(b);
     if ((fa < 0.0) != (fb < 0.0)) {
       bracketed = true;

@@ -1,9 +1,139 @@
-// Chapter 4 checks of the verification catalogue. Placeholder until the analysis exists: an
-// empty list (flexb verify then lists no check for this chapter; it never reports a pass).
+// Chapter 4 checks of the verification catalogue: the thesis's time-integration runs.
+//  - App. C Table 1: jerk-adaptive step counts and Δt_min of test cases 1–4 and simulations
+//    1, 3, 5, 7 (damped, as Sec. 4.1.1 says the runs were);
+//  - Sec. 4.1.4: the similarity run's maximum tip deviation (exact FE solution, 4 and 10
+//    elements);
+//  - Sec. 4.4, Table 4.3: the late-amplitude reduction by the axial perturbation.
+// Each check states its source and why its tolerance is what it is. The runs' data (beam,
+// profile, damping, initial deflection) are those of beam_runs.cpp.
+#include "dynamic_equations/beam_system.hpp"
+#include "verification_catalogue/beam_runs.hpp"
 #include "verification_catalogue/check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <variant>
+#include <vector>
 
 namespace flexb::verify {
 
-std::vector<Check> chapter4_checks() { return {}; }
+namespace {
+
+void table_one(std::vector<Check>& out) {
+  struct Row {
+    bool simulation;
+    int k;
+    double steps;
+    double dt_min;  // s
+  };
+  // App. C, Table 1: number of steps (variable time-step size) and Δt_min (10⁻³ s).
+  constexpr std::array<Row, 8> kTable{{{false, 1, 1331, 0.0475e-3},
+                                       {false, 2, 1329, 0.0294e-3},
+                                       {false, 3, 1194, 0.0468e-3},
+                                       {false, 4, 1333, 0.0317e-3},
+                                       {true, 1, 1059, 0.0188e-3},
+                                       {true, 3, 836, 0.2410e-3},
+                                       {true, 5, 331, 0.0188e-3},
+                                       {true, 7, 297, 0.2410e-3}}};
+  for (const Row& row : kTable) {
+    const BeamCase c = row.simulation ? yuh_young_simulation(row.k, true)
+                                      : yuh_young_test_case(row.k, true);
+    const RunResult r = run_case(c, thesis_options(c));
+    const std::string id = "TableC1/" + c.id;
+    const std::string source = std::string("App. C Table 1, ") +
+                               (row.simulation ? "simulation " : "test case ") +
+                               std::to_string(row.k);
+    out.push_back(compare(id + "/steps", "R-RUN-5", source, "number of steps (jerk rule)",
+                          row.steps, static_cast<double>(r.summary.steps), 0.10 * row.steps,
+                          "±10 %: the beam data, end time and initial shape are inferred "
+                          "(DESIGN.md, Sec. 6.7.2), not printed with the table"));
+    out.push_back(compare(id + "/dt_min", "R-RUN-5", source,
+                          "Δt_min after the ×4 start-up ramp (s)", row.dt_min,
+                          r.summary.dt_min_after_start, 0.02 * row.dt_min,
+                          "±2 %: printed to 3 digits; the start step depends on the inferred "
+                          "beam data"));
+  }
+}
+
+void similarity(std::vector<Check>& out) {
+  const std::array<int, 2> kElements{4, 10};
+  const std::array<double, 2> kDeviation{0.09, 0.01};  // Sec. 4.1.4, m
+  for (std::size_t i = 0; i < 2; ++i) {
+    const int n = kElements[i];
+    const SimilarityPair p = first_similarity_pair(n, kYuhYoungRhoA, kYuhYoungEI);
+    const SimilarityExact e = similarity_exact(n, kYuhYoungRhoA, kYuhYoungEI, p.eta, 1.0, p.S);
+    std::vector<double> Ls;
+    for (int k = 0; k <= 2000; ++k) {
+      Ls.push_back(std::exp(std::log(38.8) * k / 2000.0));
+    }
+    const std::vector<double> tips = similarity_exact_tip(e, Ls);
+    double deviation = 0.0;
+    for (const double t : tips) {
+      deviation = std::max(deviation, std::abs(t - tips.front()));
+    }
+    out.push_back(compare("S4.1.4/n" + std::to_string(n) + "/tip_deviation", "R-RUN-3",
+                          "Sec. 4.1.4, " + std::to_string(n) + " elements",
+                          "max tip deviation 1 m → 38.8 m, S_1 max component 1 (m)",
+                          kDeviation[i], deviation, 0.005,
+                          "half a unit of the printed digit (0.09, 0.01 m)"));
+  }
+}
+
+/// Max |tip| over the last 20 % of a run (the "final stages" of Sec. 4.4).
+double late_amplitude(const BeamCase& c) {
+  double a = 0.0;
+  (void)run_case(c, thesis_options(c), [&](const RunRow& row) {
+    if (row.sample.state.t >= c.t_start + 0.8 * (c.t_end - c.t_start)) {
+      a = std::max(a, std::abs(row.tip_y));
+    }
+  });
+  return a;
+}
+
+void perturbation(std::vector<Check>& out) {
+  // Table 4.3: ε and the (garbled) heading "ω1/√(2ω̂)" = 2.3452, read literally:
+  // ω̂ = ω1²/(2·2.3452²) with ω1 the fundamental frequency at L0 (rad/s); this gives the
+  // "high-frequency" perturbation the text describes (ω̂ ≈ 2.7 ω1 for test case 1), with
+  // εL0 ≈ 7 mm as (4.17) says.
+  const std::array<double, 2> kEpsilon{0.0133, 0.0165};
+  const std::array<double, 2> kReduction{34.0, 43.0};  // % (Sec. 4.4)
+  const std::array<std::string, 2> kEvidence{
+      "with the literal reading of Table 4.3 (ω̂ = ω1²/(2·2.3452²) = 79 rad/s) the late "
+      "amplitude of test case 1 grows by 13 %; a scan of ω̂ over 5…190 rad/s at ε = 0.0133 "
+      "reduces it by at most 11 % (at 189 rad/s). The heading and (4.17) are garbled (DESIGN.md "
+      "'Known defects'), so ω̂ cannot be recovered from the text",
+      "with the literal reading (ω̂ = 183 rad/s) the late amplitude of test case 2 changes by "
+      "0.1 %; a scan of ω̂ over 5…190 rad/s at ε = 0.0165 reduces it by at most 6 % (71 rad/s). "
+      "The heading and (4.17) are garbled, so ω̂ cannot be recovered from the text"};
+  for (int k = 1; k <= 2; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k - 1);
+    const BeamCase plain = yuh_young_test_case(k, true);
+    const db::Model model = make_model(plain);
+    const dyn::ModalResult modes = dyn::natural_frequencies(model, plain.profile.at(0.0).L);
+    const double w1 = modes.omega(0);
+    const auto& p = std::get<kin::Polynomial>(plain.profile.parameters());
+    BeamCase perturbed = plain;
+    perturbed.profile =
+        kin::perturbed(p.L0, p.v, kEpsilon[i], w1 * w1 / (2.0 * 2.3452 * 2.3452));
+    const double reduction = 100.0 * (1.0 - late_amplitude(perturbed) / late_amplitude(plain));
+    out.push_back(compare_known("T4.3/TC" + std::to_string(k) + "/reduction", "R-RUN-4",
+                                "Sec. 4.4, Table 4.3, test case " + std::to_string(k),
+                                "late-amplitude reduction by the perturbation (%)",
+                                kReduction[i], reduction, 5.0,
+                                "5 %-points: read off Figs. 4.25, 4.26", kEvidence[i]));
+  }
+}
+
+}  // namespace
+
+std::vector<Check> chapter4_checks() {
+  std::vector<Check> checks;
+  table_one(checks);
+  similarity(checks);
+  perturbation(checks);
+  return checks;
+}
 
 }  // namespace flexb::verify

@@ -1,0 +1,335 @@
+// Verification of the thesis's Chapter 4 runs (Sec. 4.1–4.4, App. C Table 1, App. F): each test
+// names its requirement, its inputs (BeamCase data from the verification catalogue, which cites
+// Tables 4.1–4.3) and how the expected value was derived (published table, identity, exact FE
+// solution). Runs are shortened or use a constant step where the published quantity does not
+// depend on the step control, so that every test stays fast in the coverage and ASan builds;
+// each such choice is stated where it is made.
+#include "flexb_test_support.hpp"
+#include "invariants/invariants.hpp"
+#include "linear_algebra/linear_algebra.hpp"
+#include "time_integration/time_integration.hpp"
+#include "verification_catalogue/beam_runs.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace verify = flexb::verify;
+namespace integ = flexb::integ;
+namespace inv = flexb::inv;
+namespace la = flexb::la;
+namespace kin = flexb::kin;
+using flexb::testing::observed_order;
+
+namespace {
+
+/// Max |LHS − RHS| and the range of the reference side over a run's rows.
+struct BalanceStats {
+  double max_difference = 0.0;
+  double lo = HUGE_VAL;
+  double hi = -HUGE_VAL;
+  void add(const double lhs, const double reference) {
+    max_difference = std::max(max_difference, std::abs(lhs - reference));
+    lo = std::min(lo, reference);
+    hi = std::max(hi, reference);
+  }
+  [[nodiscard]] double relative() const { return max_difference / (hi - lo); }
+};
+
+struct Balances {
+  BalanceStats tangential;       // (4.6)
+  BalanceStats transverse_shear;  // (4.7), EI Y_XXX(0) of element 1
+  BalanceStats transverse_root;   // (4.7), consistent root reaction
+  BalanceStats hamiltonian;      // (2.41)/(2.42)
+  double energy_start = 0.0;
+  double energy_end = 0.0;
+  integ::Summary summary;
+};
+
+/// Runs a case with a constant step (every output_interval a row) and collects the balances.
+Balances balances(const verify::BeamCase& c, const double dt, const double output_interval) {
+  const flexb::db::Model model = verify::make_model(c);
+  integ::Options o = verify::thesis_options(c);
+  o.control = integ::StepControl::constant;
+  o.dt = dt;
+  o.output_interval = output_interval;
+  Balances b;
+  bool first = true;
+  const auto r = verify::run_case(c, o, [&](const verify::RunRow& row) {
+    const auto& s = row.sample.state;
+    const inv::StateView x{s.t, s.y, s.v, s.a};
+    const inv::Balance q = inv::tangential_momentum(model, x);
+    const inv::Balance p = inv::transverse_momentum(model, x);
+    const inv::Balance h = inv::hamiltonian_tt(model, x);
+    b.tangential.add(q.lhs, q.rhs);
+    b.transverse_shear.add(p.rhs, p.lhs);
+    b.transverse_root.add(inv::root_reaction(model, x), p.lhs);
+    b.hamiltonian.add(h.lhs, h.rhs);
+    if (first) {
+      b.energy_start = row.energy;
+      first = false;
+    }
+    b.energy_end = row.energy;
+  });
+  b.summary = r.summary;
+  return b;
+}
+
+}  // namespace
+
+// App. C Table 1: the jerk-adaptive Newmark runs (J_cr = 1e-5, Δt_0 = 1e-6 s, Yuh–Young's
+// modal damping (5.13), root force, 0.024 m initial tip deflection) take the published number
+// of steps within ±10 % and the published Δt_min (read as the smallest step after the ×4
+// start-up ramp from 1e-6 s) within ±2 %. Here test case 1 and simulation 7 (one of each
+// profile; the eight rows together take too long in the coverage build); all eight rows are
+// checks of the catalogue (flexb verify).
+// @req R-RUN-5 R-INT-2
+TEST(Chapter4, TableOneStepCountsAndMinimumStep) {
+  struct Row {
+    bool simulation;
+    int k;
+    long steps;
+    double dt_min;  // s
+  };
+  // App. C, Table 1 (Δt_min printed in 10⁻³ s with 3–4 digits).
+  constexpr std::array<Row, 2> kTable{{{false, 1, 1331, 0.0475e-3}, {true, 7, 297, 0.2410e-3}}};
+  for (const Row& row : kTable) {
+    const verify::BeamCase c = row.simulation ? verify::yuh_young_simulation(row.k, true)
+                                              : verify::yuh_young_test_case(row.k, true);
+    const auto r = verify::run_case(c, verify::thesis_options(c));
+    ASSERT_EQ(r.summary.status, integ::Status::completed) << c.id;
+    const double steps = static_cast<double>(r.summary.steps);
+    EXPECT_TRUE(flexb::testing::near(steps, static_cast<double>(row.steps), 0.10)) << c.id;
+    EXPECT_TRUE(flexb::testing::near(r.summary.dt_min_after_start, row.dt_min, 0.02)) << c.id;
+  }
+}
+
+// Sec. 4.1.2, Figs. 4.9, 4.10: without damping the energy (4.5) rises in retraction (test
+// case 1) and falls in extrusion (test case 2). Shortened to 0.5 s with a constant Δt = 5e-4 s
+// (the sign of the change does not depend on the step control; measured ×1.27 and ×0.8).
+// @req R-RUN-2 R-INV-1
+TEST(Chapter4, EnergyRisesInRetractionFallsInExtrusion) {
+  verify::BeamCase tc1 = verify::yuh_young_test_case(1, false);
+  tc1.t_end = 0.5;
+  const Balances retraction = balances(tc1, 5e-4, 1e-2);
+  EXPECT_GT(retraction.energy_end, 1.1 * retraction.energy_start);
+  verify::BeamCase tc2 = verify::yuh_young_test_case(2, false);
+  tc2.t_end = 0.5;
+  const Balances extrusion = balances(tc2, 5e-4, 1e-2);
+  EXPECT_LT(extrusion.energy_end, extrusion.energy_start);
+}
+
+// Sec. 4.1.3, Figs. 4.11–4.14, test case 1 without damping: the two sides of (4.6) agree within
+// 5 % (4 elements) and 2 % (10 elements) of the right-hand side's range; (4.7) with the cubic's
+// shear EI·Y_XXX(0) is visibly worse with 4 elements than with 10, while the consistent root
+// reaction balances the momentum rate to round-off (an identity of the FE equations when the
+// free rows are in equilibrium, as Newmark's equilibrium at t + Δt makes them). Shortened to
+// 0.3 s (1.4 periods of mode 1) with a constant Δt = 2e-4 s: with 5e-5 … 2e-4 s the balances
+// move by < 0.4 %-points (the mesh error dominates); over the full 1.4 s they are 2.3 %/0.3 %
+// ((4.6)) and 8.4 %/3.5 % ((4.7), shear).
+// @req R-INV-2 R-INV-3 R-INV-4
+TEST(Chapter4, MomentumBalancesOfTestCaseOne) {
+  verify::BeamCase tc1 = verify::yuh_young_test_case(1, false, 4);
+  tc1.t_end = 0.3;
+  const Balances b4 = balances(tc1, 2e-4, 2e-3);
+  tc1.elements = 10;
+  const Balances b10 = balances(tc1, 2e-4, 2e-3);
+  EXPECT_LE(b4.tangential.relative(), 0.05);
+  EXPECT_LE(b10.tangential.relative(), 0.02);
+  // Shear-based (4.7): visibly off with 4 elements, less with 10.
+  EXPECT_GT(b4.transverse_shear.relative(), 0.05);
+  EXPECT_LT(b10.transverse_shear.relative(), 0.6 * b4.transverse_shear.relative());
+  // Consistent reaction: round-off of the Richardson difference (≈ 1e-11 of the range).
+  EXPECT_LE(b4.transverse_root.relative(), 1e-8);
+  EXPECT_LE(b10.transverse_root.relative(), 1e-8);
+  // (2.41) with L̈ = 0: mesh error only (measured 0.14 %, 0.02 %).
+  EXPECT_LE(b4.hamiltonian.relative(), 0.01);
+  EXPECT_LE(b10.hamiltonian.relative(), 0.01);
+}
+
+// Sec. 4.1.3: with 10 elements the balances also hold at 10 m/s and 1 g (L = 0.5 + 10t +
+// 9.81t²/2 over 0.1 s, constant Δt = 1e-4 s). (4.6) with the root-force term of the SRS (IM:tangentialMomentum)
+// within 5 % of the range (measured 3.2 %; the mesh error: 9.7 % with 4 elements, so it falls
+// with the mesh); (4.7) with the consistent reaction to round-off; (2.42) for the
+// acceleration-field cause (the statement's Lagrangian (2.24)) within 3 % (time-step error
+// included: 2.05 % at Δt = 1e-4 s, 1.1 % at 2e-5 s).
+// @req R-INV-2 R-INV-3 R-INV-4
+TEST(Chapter4, BalancesAtTenMetresPerSecondAndOneG) {
+  verify::BeamCase c = verify::yuh_young_test_case(1, false, 10);
+  c.profile = kin::polynomial(0.5, 10.0, 9.81);
+  c.t_end = 0.1;
+  const Balances b10 = balances(c, 1e-4, 5e-4);
+  verify::BeamCase c4 = c;
+  c4.elements = 4;
+  const Balances b4 = balances(c4, 1e-4, 5e-4);
+  EXPECT_LE(b10.tangential.relative(), 0.05);
+  EXPECT_LT(b10.tangential.relative(), 0.5 * b4.tangential.relative());
+  EXPECT_LE(b10.transverse_root.relative(), 1e-8);
+  c.cause = flexb::db::Cause::acceleration_field;
+  const Balances field = balances(c, 1e-4, 5e-4);
+  EXPECT_LE(field.hamiltonian.relative(), 0.03);  // measured 2.05 % with Δt = 1e-4 s, 1.1 % with 2e-5 s
+  EXPECT_LE(field.tangential.relative(), 0.05);
+}
+
+// R-INT-5 on the beam: a constant-length undamped beam (L = 0.6 m) conserves the energy (4.5)
+// to 1e-8 relative over 10⁴ steps, constant and jerk-adaptive (average acceleration conserves it
+// exactly in exact arithmetic; the bound allows 10⁴ steps of round-off). One element, so that
+// 2·10⁴ steps stay fast in the coverage build (the identity does not depend on the mesh).
+// @req R-INT-5 R-INV-1
+TEST(Chapter4, ConstantLengthBeamConservesEnergy) {
+  verify::BeamCase c;
+  c.elements = 1;
+  c.profile = kin::polynomial(0.6, 0.0, 0.0);
+  c.cause = flexb::db::Cause::acceleration_field;
+  c.t_end = 1.0;
+  for (const auto control : {integ::StepControl::constant, integ::StepControl::jerk}) {
+    integ::Options o = verify::thesis_options(c);
+    o.control = control;
+    o.dt = 1e-4;
+    o.jerk_critical = 3e-8;  // ≥ 10⁴ variable steps (asserted below)
+    o.output_interval = 1e-2;
+    double e0 = -1.0;
+    double worst = 0.0;
+    const auto r = verify::run_case(c, o, [&](const verify::RunRow& row) {
+      if (e0 < 0.0) {
+        e0 = row.energy;
+      }
+      worst = std::max(worst, std::abs(row.energy - e0) / e0);
+    });
+    EXPECT_GE(r.summary.steps, 10000) << integ::to_string(control);
+    EXPECT_LE(worst, 1e-8) << integ::to_string(control);
+    if (control == integ::StepControl::jerk) {
+      EXPECT_LT(r.summary.dt_min_after_start, 0.7 * r.summary.dt_max);
+    }
+  }
+}
+
+// Sec. 4.1.4: the similarity run. U_1 of the FE model tends to the continuum's π (within 1 %
+// with 4 elements, closer with 10; Table 5.10 prints 3.16 and 3.14, we find 3.1547 and 3.1435 —
+// the four-element value rounds to 3.15, a last-digit disagreement with the table, which the
+// stability analysis checks); the generator of the exact FE solution in
+// τ = ln L does not depend on L (identity, round-off); the exact solution's maximum tip
+// deviation from L = 1 m to 38.8 m with S_1 scaled to a largest component of 1: 0.09 m and
+// 0.01 m (±0.005 m, half a unit of the printed digit).
+// @req R-RUN-3
+TEST(Chapter4, SimilarityRunExactSolution) {
+  constexpr double kPi = 3.14159265358979323846;
+  double previous_gap = HUGE_VAL;
+  const std::array<double, 2> kDeviation{0.09, 0.01};
+  const std::array<int, 2> kElements{4, 10};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const int n = kElements[i];
+    const auto p = verify::first_similarity_pair(n, verify::kYuhYoungRhoA, verify::kYuhYoungEI);
+    EXPECT_LT(std::abs(p.U - kPi), 0.01 * kPi) << n;
+    EXPECT_LT(std::abs(p.U - kPi), previous_gap) << n;
+    previous_gap = std::abs(p.U - kPi);
+    EXPECT_DOUBLE_EQ(p.S.cwiseAbs().maxCoeff(), 1.0);
+    const la::Matrix g1 =
+        verify::similarity_generator(n, verify::kYuhYoungRhoA, verify::kYuhYoungEI, p.eta, 1.0);
+    const la::Matrix g7 =
+        verify::similarity_generator(n, verify::kYuhYoungRhoA, verify::kYuhYoungEI, p.eta, 7.0);
+    EXPECT_LE(la::max_abs(g1 - g7), 1e-12 * la::max_abs(g1));
+    const auto e =
+        verify::similarity_exact(n, verify::kYuhYoungRhoA, verify::kYuhYoungEI, p.eta, 1.0, p.S);
+    std::vector<double> Ls;
+    for (int k = 0; k <= 2000; ++k) {
+      Ls.push_back(std::exp(std::log(38.8) * k / 2000.0));
+    }
+    const auto tips = verify::similarity_exact_tip(e, Ls);
+    double deviation = 0.0;
+    for (const double t : tips) {
+      deviation = std::max(deviation, std::abs(t - tips.front()));
+    }
+    EXPECT_NEAR(deviation, kDeviation[i], 0.005) << n;  // computed 0.0909, 0.0107
+  }
+}
+
+// Newmark converges at order 2 to the exact FE solution of the similarity run (constant steps
+// in t; shortened to L = 1 … 1.1 m so that the test is fast; 150, 300, 600 steps are in the
+// asymptotic range — coarser steps are not, because of the model's high modes; order ≥ 2 − 0.1).
+// @req R-RUN-3 R-INT-1
+TEST(Chapter4, NewmarkConvergesToExactSimilaritySolution) {
+  const int n = 4;
+  const auto p = verify::first_similarity_pair(n, verify::kYuhYoungRhoA, verify::kYuhYoungEI);
+  verify::BeamCase c;
+  c.elements = n;
+  c.profile = kin::parabolic(p.eta);
+  c.cause = flexb::db::Cause::acceleration_field;
+  c.initial = verify::InitialKind::similarity_1;
+  c.tip_deflection = 1.0;
+  c.t_start = 1.0 / (p.eta * p.eta);
+  c.t_end = 1.1 * 1.1 / (p.eta * p.eta);
+  const auto exact =
+      verify::similarity_exact(n, verify::kYuhYoungRhoA, verify::kYuhYoungEI, p.eta, 1.0, p.S);
+  std::vector<double> errors;
+  for (const int steps : {150, 300, 600}) {
+    integ::Options o = verify::thesis_options(c);
+    o.control = integ::StepControl::constant;
+    o.dt = (c.t_end - c.t_start) / steps;
+    std::vector<double> Ls;
+    std::vector<double> tips;
+    (void)verify::run_case(c, o, [&](const verify::RunRow& row) {
+      Ls.push_back(std::max(row.L, 1.0));
+      tips.push_back(row.tip_y);
+    });
+    const auto ref = verify::similarity_exact_tip(exact, Ls);
+    double e = 0.0;
+    for (std::size_t k = 0; k < tips.size(); ++k) {
+      e = std::max(e, std::abs(tips[k] - ref[k]));
+    }
+    errors.push_back(e);
+  }
+  EXPECT_GE(observed_order(errors[0], errors[1], 2.0), 1.9);
+  EXPECT_GE(observed_order(errors[1], errors[2], 2.0), 1.9);
+}
+
+// Sec. 4.2: a tip mass of 10 % of the protruding beam's mass at t = 0 lowers the frequency: the
+// mean half period of test case 4 grows (damped thesis run: 0.078 s → 0.093 s). Shortened to
+// 0.6 s with a constant Δt = 1e-3 s and no damping (the period does not depend on either).
+// @req R-RUN-4
+TEST(Chapter4, TipMassLowersTheFrequency) {
+  const auto half_period = [](const verify::RunResult& r) {
+    const auto& z = r.tip_crossings;
+    return (z.back() - z.front()) / static_cast<double>(z.size() - 1);
+  };
+  verify::BeamCase tc4 = verify::yuh_young_test_case(4, false);
+  tc4.t_end = 0.6;
+  integ::Options o = verify::thesis_options(tc4);
+  o.control = integ::StepControl::constant;
+  o.dt = 1e-3;
+  const auto plain = verify::run_case(tc4, o);
+  tc4.tip_mass = 0.1 * tc4.rho_A * tc4.profile.at(0.0).L;
+  const auto heavy = verify::run_case(tc4, o);
+  ASSERT_GE(plain.tip_crossings.size(), 3U);
+  ASSERT_GE(heavy.tip_crossings.size(), 3U);
+  EXPECT_GT(half_period(heavy), 1.1 * half_period(plain));
+}
+
+// App. F: L = 0.2 + t runs through the divergence at U_1 ≈ 4.01 (t ≈ 9.1 s) and is reported as
+// completed, with the tip amplitude growing after the onset: from the 0.024 m tip-load shape
+// (the text does not give the initial deflection), U from 0.087 to 6.14 (t = 0 … 14 s), the
+// maximum |tip| of each second from t = 10 s to 13 s exceeds that of the second before (measured
+// 0.072 → 0.121 m). Jerk rule with J_cr = 1e-2 instead of 1e-5 (4846 steps instead of 24368;
+// the amplitudes move by < 15 %, the growth is physics, not step control).
+// @req R-RUN-6 R-INT-6
+TEST(Chapter4, DivergenceRunCompletesWithGrowth) {
+  verify::BeamCase c;
+  c.id = "AppF";
+  c.profile = kin::polynomial(0.2, 1.0, 0.0);
+  c.cause = flexb::db::Cause::acceleration_field;
+  c.t_end = 14.0;
+  integ::Options o = verify::thesis_options(c);
+  o.jerk_critical = 1e-2;
+  std::array<double, 14> amplitude{};  // max |tip| in each second
+  const auto r = verify::run_case(c, o, [&](const verify::RunRow& row) {
+    const auto k = static_cast<std::size_t>(std::min(13.0, std::floor(row.sample.state.t)));
+    amplitude[k] = std::max(amplitude[k], std::abs(row.tip_y));
+  });
+  EXPECT_EQ(r.summary.status, integ::Status::completed);
+  for (std::size_t k = 10; k < 14; ++k) {
+    EXPECT_GT(amplitude[k], amplitude[k - 1]) << "second " << k;
+  }
+  EXPECT_GT(r.max_abs_tip, 4.0 * 0.024);
+}
+
