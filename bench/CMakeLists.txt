@@ -2,3 +2,7 @@
 add_executable(bench_element bench_element.cpp)
 target_link_libraries(bench_element PRIVATE flexb_dynamic_equations flexb_data_base
                       flexb_element_matrices benchmark::benchmark_main flexb_warnings)
+
+add_executable(bench_integration bench_integration.cpp)
+target_link_libraries(bench_integration PRIVATE flexb_verification_catalogue flexb_time_integration
+                      flexb_invariants benchmark::benchmark_main flexb_warnings)

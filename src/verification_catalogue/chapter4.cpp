@@ -108,7 +108,7 @@ void perturbation(std::vector<Check>& out) {
       "0.1 %; a scan of ω̂ over 5…190 rad/s at ε = 0.0165 reduces it by at most 6 % (71 rad/s). "
       "The heading and (4.17) are garbled, so ω̂ cannot be recovered from the text"};
   for (int k = 1; k <= 2; ++k) {
-    const std::size_t i = static_cast<std::size_t>(k - 1);
+    const auto i = static_cast<std::size_t>(k - 1);
     const BeamCase plain = yuh_young_test_case(k, true);
     const db::Model model = make_model(plain);
     const dyn::ModalResult modes = dyn::natural_frequencies(model, plain.profile.at(0.0).L);
