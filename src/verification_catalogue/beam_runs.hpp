@@ -12,6 +12,7 @@
 #include "kinematic_parameters/kinematic_parameters.hpp"
 #include "linear_algebra/linear_algebra.hpp"
 #include "time_integration/time_integration.hpp"
+#include "verification_catalogue/check.hpp"
 
 #include <functional>
 #include <optional>
@@ -124,5 +125,11 @@ struct RunResult {
 /// Simulations 1, 3, 5, 7 (Table 4.2): L = L0 + (c/τ)(t − τ/(2π) sin 2πt/τ) over one τ.
 /// Pre: k ∈ {1, 3, 5, 7}.
 [[nodiscard]] BeamCase yuh_young_simulation(int k, bool damped, int elements = 4);
+
+/// The Chapter 4 checks that need whole damped runs: App. C Table 1 (steps and Δt_min of eight
+/// runs) and Table 4.3 (the perturbation's late-amplitude reduction, a documented
+/// disagreement). Not part of all_checks() (which the coverage build evaluates in its tests);
+/// `flexb verify` lists them after all_checks().
+[[nodiscard]] std::vector<Check> chapter4_long_checks();
 
 }  // namespace flexb::verify

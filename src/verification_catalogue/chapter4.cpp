@@ -1,4 +1,7 @@
 // Chapter 4 checks of the verification catalogue: the thesis's time-integration runs.
+// chapter4_checks() (part of all_checks()) holds the checks that take well under a second in
+// a release build and seconds in the coverage build; chapter4_long_checks() the ones that need
+// whole damped runs (0.15 s release, minutes in the coverage build):
 //  - App. C Table 1: jerk-adaptive step counts and Δt_min of test cases 1–4 and simulations
 //    1, 3, 5, 7 (damped, as Sec. 4.1.1 says the runs were);
 //  - Sec. 4.1.4: the similarity run's maximum tip deviation (exact FE solution, 4 and 10
@@ -130,8 +133,13 @@ void perturbation(std::vector<Check>& out) {
 
 std::vector<Check> chapter4_checks() {
   std::vector<Check> checks;
-  table_one(checks);
   similarity(checks);
+  return checks;
+}
+
+std::vector<Check> chapter4_long_checks() {
+  std::vector<Check> checks;
+  table_one(checks);
   perturbation(checks);
   return checks;
 }

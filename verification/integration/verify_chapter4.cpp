@@ -374,3 +374,14 @@ TEST(Chapter4, ScenesCarryTheCatalogueData) {
     EXPECT_NO_THROW((void)toml::parse_file(dir + name + ".toml")) << name;
   }
 }
+
+// The catalogue's Chapter 4 checks (the similarity run) pass; the long ones are exercised by
+// flexb verify (their Table 1 rows pass, Table 4.3 is a documented disagreement).
+// @req R-RUN-3 R-VER-1
+TEST(Chapter4, CatalogueChecksPass) {
+  const auto checks = verify::chapter4_checks();
+  ASSERT_EQ(checks.size(), 2U);
+  for (const auto& c : checks) {
+    EXPECT_EQ(c.verdict, verify::Verdict::pass) << c.id << ": " << c.computed;
+  }
+}
