@@ -3,7 +3,11 @@
 # Warnings: errors on the project's own code only (Eigen, GoogleTest and toml++ are SYSTEM).
 add_library(flexb_warnings INTERFACE)
 target_compile_options(flexb_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror)
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror
+  # GCC 12 at -O2/-O3 reports false -Wrestrict inside libstdc++'s std::string operator+
+  # (GCC bug 105651, fixed in GCC 13); it fired on correct code in output.cpp and the tests.
+  # Only the optimised (Release) build sees it; every other warning stays an error.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release>>:-Wno-restrict>)
 
 # flexb_module(NAME <module> [SOURCES ...] [USES <module>...] [EXTERNAL <target>...])
 # Defines the static library flexb_<module> from src/<module>/. Headers are included as

@@ -26,7 +26,13 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
       throw OutputError("cannot create directory " + dir.string() + ": " + ec.message());
     }
   }
-  temporary_ = dir / ("." + target_.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  // Built by appending: GCC 12 at -O2 reports a false -Wrestrict for "." + std::string&&
+  // (GCC bug 105651), which broke the release build.
+  std::string name = ".";
+  name += target_.filename().string();
+  name += ".tmp-";
+  name += std::to_string(::getpid());
+  temporary_ = dir / name;
   stream_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!stream_) {
     throw OutputError("cannot create " + temporary_.string() + " (for " + target_.string() +
