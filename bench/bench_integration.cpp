@@ -16,16 +16,16 @@ namespace integ = flexb::integ;
 
 namespace {
 
-// One Newmark step of the 4-element beam (test case 1's profile, root force, no damping):
-// forming M, C_eq, K_eq at t + Δt, the solve, the update. 1000 constant steps per iteration;
-// the counter "step" is the time per step. Target ≤ 2 µs.
-void BM_NewmarkStep4(benchmark::State& state) {
+/// 1000 constant steps of the 4-element beam (test case 1's profile, root force, no damping)
+/// per iteration with the given method; the counter "step" is the time per step.
+void constant_steps(benchmark::State& state, const integ::Method method) {
   verify::BeamCase c = verify::yuh_young_test_case(1, false);
   const flexb::db::Model model = verify::make_model(c);
   const flexb::dyn::BeamSystem sys(model);
   const flexb::la::Vector y0 = verify::initial_deflection(c, model);
   const flexb::la::Vector v0 = flexb::la::zeros(model.n_dofs());
   integ::Options o = verify::thesis_options(c);
+  o.method = method;
   o.control = integ::StepControl::constant;
   o.dt = 1e-4;
   o.t_end = 0.1;  // 1000 steps
@@ -38,6 +38,16 @@ void BM_NewmarkStep4(benchmark::State& state) {
   state.counters["step"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate |
                                                          benchmark::Counter::kInvert);
+}
+
+// One Newmark step of the 4-element beam: forming M, C_eq, K_eq at t + Δt, the effective
+// matrix, its LU factorisation, the solve, the update. Target ≤ 2 µs.
+void BM_NewmarkStep4(benchmark::State& state) { constant_steps(state, integ::Method::newmark); }
+
+// One generalised-α step (ρ∞ = 0.8, the default) of the same beam: the same work as Newmark
+// plus the α_m M Ÿ_n term, the matrices formed at t_{n+1−α_f}. Same target as Newmark's step.
+void BM_GeneralizedAlphaStep4(benchmark::State& state) {
+  constant_steps(state, integ::Method::generalized_alpha);
 }
 
 // Yuh–Young test case 1 as App. C ran it: 4 elements, J_cr = 1e-5, Δt_0 = 1e-6 s, Yuh–Young's
@@ -139,6 +149,8 @@ void BM_ErrorVsJerkStepRatio(benchmark::State& state) {
 
 // @req NFR-INT-1
 BENCHMARK(BM_NewmarkStep4);
+// @req NFR-INT-1
+BENCHMARK(BM_GeneralizedAlphaStep4);
 // @req NFR-INT-1
 BENCHMARK(BM_YuhYoungTestCase1)->Unit(benchmark::kMillisecond);
 // @req NFR-INT-2

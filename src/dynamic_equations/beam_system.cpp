@@ -19,18 +19,46 @@ void zero(la::Matrix& a, const la::Index n) {
   a.setZero();
 }
 
-/// The Rayleigh coefficients of the model at length L (4.2), (5.13).
-FormedTerms damping_coefficients(const db::Model& model, const double L) {
+/// True when every natural frequency of the stationary model is exactly ∝ 1/L²: every element
+/// length is a fixed fraction of L (length_offset = 0, length_per_L > 0) and there is no tip
+/// mass. Then, with the slopes scaled by L (z = [y, Lθ] per node, a congruence that keeps the
+/// eigenvalues), each element's m is ρA·l·m̂ and k is EI/l³·k̂ with constant m̂, k̂ (Hermite
+/// cubics), so M_z(L) = L·M_z(1), K_z(L) = K_z(1)/L³ and ω_i(L)² = ω_i(1)²/L⁴.
+bool frequencies_scale_with_length(const db::Model& model) {
+  if (model.effects().tip_mass && model.spec().tip_mass != 0.0) {
+    return false;
+  }
+  for (const db::RegionSpec& r : model.regions()) {
+    if (r.length_offset != 0.0 || !(r.length_per_L > 0.0)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The Rayleigh coefficients of the model at length L (4.2), (5.13); ω1, ω2 from the scaling
+/// of the reference (ω ∝ 1/L², see frequencies_scale_with_length) when available, otherwise
+/// from an eigen-solve at L.
+FormedTerms damping_coefficients(const db::Model& model, const double L,
+                                 const std::array<double, 3>& reference) {
   FormedTerms f;
   f.damping = true;
-  const ModalResult modes = natural_frequencies(model, L);
-  f.status = modes.status;
-  if (modes.status != la::Status::success || modes.omega.size() < 2) {
-    f.status = la::Status::numerical_issue;
-    return f;
+  double w1 = 0.0;
+  double w2 = 0.0;
+  if (reference[0] > 0.0) {
+    const double s = (reference[0] / L) * (reference[0] / L);
+    w1 = reference[1] * s;
+    w2 = reference[2] * s;
+  } else {
+    const ModalResult modes = natural_frequencies(model, L);
+    f.status = modes.status;
+    if (modes.status != la::Status::success || modes.omega.size() < 2) {
+      f.status = la::Status::numerical_issue;
+      return f;
+    }
+    w1 = modes.omega(0);
+    w2 = modes.omega(1);
   }
-  const double w1 = modes.omega(0);
-  const double w2 = modes.omega(1);
   const db::DampingSpec& d = model.spec().damping;
   damp::DampingRatios xi{d.xi1, d.xi2};
   if (d.kind == db::DampingKind::yuh_young) {
@@ -86,6 +114,15 @@ BeamSystem::BeamSystem(db::Model model) : model_(std::move(model)) {
     }
     free_dofs_.push_back(dofs);
   }
+  // Speed (NFR-INT-1): when ω ∝ 1/L² holds exactly, one eigen-solve here replaces one per
+  // assembly; the frequencies then agree with a direct solve at L to round-off (tested).
+  if (model_.effects().physical_damping && frequencies_scale_with_length(model_)) {
+    constexpr double kReferenceLength = 1.0;  // m; every element length > 0 there
+    const ModalResult modes = natural_frequencies(model_, kReferenceLength);
+    if (modes.status == la::Status::success && modes.omega.size() >= 2) {
+      omega_reference_ = {kReferenceLength, modes.omega(0), modes.omega(1)};
+    }
+  }
 }
 
 void BeamSystem::matrices(const double t, SystemMatrices& out) const {
@@ -133,7 +170,7 @@ FormedTerms BeamSystem::assemble_impl(const db::AxialState& s, const bool constr
 
   FormedTerms formed;
   if (model_.effects().physical_damping) {
-    formed = damping_coefficients(model_, s.L);
+    formed = damping_coefficients(model_, s.L, omega_reference_);
     if (formed.status != la::Status::success) {
       return formed;
     }
@@ -152,12 +189,13 @@ FormedTerms BeamSystem::assemble_impl(const db::AxialState& s, const bool constr
         (terms.tip_mass_at_right_node || (terms.axial_load && terms.tip_mass > 0.0)) ? 1 : 0;
     if (sys != nullptr) {
       la::scatter_add(sys->M, em.m, dofs);
-      la::scatter_add(sys->C, em.c_eq, dofs);
       la::scatter_add(sys->K, em.k_eq, dofs);
       if (formed.damping) {
-        // C_p = α_c M + β_c K, element by element (4.2).
-        la::Matrix4 cp = formed.alpha_c * em.m + formed.beta_c * em.k;
-        la::scatter_add(sys->C, cp, dofs);
+        // C_eq + C_p, C_p = α_c M + β_c K element by element (4.2): one scatter.
+        const la::Matrix4 c = em.c_eq + formed.alpha_c * em.m + formed.beta_c * em.k;
+        la::scatter_add(sys->C, c, dofs);
+      } else {
+        la::scatter_add(sys->C, em.c_eq, dofs);
       }
     }
     if (parts != nullptr) {

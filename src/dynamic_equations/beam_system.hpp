@@ -82,6 +82,9 @@ private:
                             SystemParts* parts) const;
   db::Model model_;
   std::vector<std::array<la::Index, 4>> free_dofs_;  // per element, −1 = constrained
+  // {L_ref, ω1(L_ref), ω2(L_ref)} when the model's frequencies scale exactly as 1/L² (no tip
+  // mass, every element length ∝ L) and damping is on; L_ref = 0: solve at each L.
+  std::array<double, 3> omega_reference_{0.0, 0.0, 0.0};
 };
 
 }  // namespace flexb::dyn

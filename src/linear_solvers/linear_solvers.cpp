@@ -23,25 +23,49 @@ std::string_view to_string(const Status status) {
 }
 
 namespace {
+// The messages are built only on failure: a check that passes allocates nothing (the
+// time-stepping loop factorises and solves every step, NFR-INT-3).
 void require_square_finite(const Matrix& a, const std::string_view where) {
-  require(a.rows() == a.cols() && a.rows() >= 1, where, "cols", static_cast<double>(a.cols()),
-          "a non-empty square matrix (rows = " + std::to_string(a.rows()) + ")");
-  require(a.allFinite(), where, "max |entry|", max_abs(a), "finite entries only");
+  if (a.rows() != a.cols() || a.rows() < 1) {
+    require(false, where, "cols", static_cast<double>(a.cols()),
+            "a non-empty square matrix (rows = " + std::to_string(a.rows()) + ")");
+  }
+  if (!a.allFinite()) {
+    require(false, where, "max |entry|", max_abs(a), "finite entries only");
+  }
 }
 void require_rows(const Index rows, const Index n, const std::string_view where) {
-  require(rows == n, where, "rhs.rows()", static_cast<double>(rows),
-          "as many rows as the matrix (" + std::to_string(n) + ")");
+  if (rows != n) {
+    require(false, where, "rhs.rows()", static_cast<double>(rows),
+            "as many rows as the matrix (" + std::to_string(n) + ")");
+  }
 }
 constexpr double kSingularRcond = 1e-15;  // below this, κ exceeds 1/ε: the solve has no digits
 }  // namespace
 
 struct LuSolver::Impl {
   Eigen::PartialPivLU<Matrix> lu;
+  double l1_norm = 0.0;  // ‖A‖₁ (for pivot_status)
 };
 
-LuSolver::LuSolver(const Matrix& a) : impl_(std::make_unique<Impl>()) {
+LuSolver::LuSolver(const Matrix& a) : impl_(std::make_unique<Impl>()) { factor(a); }
+
+void LuSolver::factor(const Matrix& a) {
   require_square_finite(a, "LuSolver");
+  impl_->l1_norm = a.cwiseAbs().colwise().sum().maxCoeff();
   impl_->lu.compute(a);
+}
+
+void LuSolver::solve(const Vector& b, Vector& x) const {
+  require_rows(b.rows(), size(), "LuSolver::solve");
+  x = impl_->lu.solve(b);
+}
+
+Status LuSolver::pivot_status() const {
+  const double smallest = impl_->lu.matrixLU().diagonal().cwiseAbs().minCoeff();
+  const auto n = static_cast<double>(size());
+  return smallest > kSingularRcond * impl_->l1_norm / n ? Status::success
+                                                        : Status::numerical_issue;
 }
 LuSolver::~LuSolver() = default;
 LuSolver::LuSolver(LuSolver&&) noexcept = default;

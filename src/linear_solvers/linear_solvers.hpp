@@ -38,6 +38,17 @@ public:
   [[nodiscard]] Vector solve(const Vector& b) const;
   /// X with A X = B. Pre: B.rows() == n.
   [[nodiscard]] Matrix solve(const Matrix& b) const;
+  /// Re-factorises with a new A (the constructor's pre-conditions), reusing the storage: no
+  /// heap allocation when A has the size of the previous matrix (for time-stepping loops).
+  void factor(const Matrix& a);
+  /// x with A x = b, written into x (no heap allocation when x already has size n).
+  /// Pre: b.size() == n.
+  void solve(const Vector& b, Vector& x) const;
+  /// A cheap (O(n), allocation-free) sufficient test of numerical singularity:
+  /// numerical_issue when min_i |u_ii| ≤ 1e-15·‖A‖₁/n. With partial pivoting |l_ij| ≤ 1, so
+  /// ‖A⁻¹‖₁ ≥ 1/(n·min|u_ii|) and then rcond() < 1e-15 for certain (status() would say so
+  /// too). success does not prove rcond() ≥ 1e-15; status() is the full test.
+  [[nodiscard]] Status pivot_status() const;
   [[nodiscard]] double determinant() const;
   /// Estimate of 1/κ₁(A).
   [[nodiscard]] double rcond() const;

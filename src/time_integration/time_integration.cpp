@@ -94,13 +94,22 @@ Family family(const Options& o) {
 enum class StepResult { ok, singular, non_finite };
 
 /// One step of the family from (t, y, v, a) with step h into (y1, v1, a1).
+/// Hot path (NFR-INT-1): every work array is sized once in the constructor; a step allocates
+/// nothing (tests/time_integration/test_step_allocations.cpp). The LU factorisation of the
+/// effective matrix is reused when the matrix is bitwise the one of the previous step (a
+/// constant system with a constant step), so the result is the same to the last bit.
 class Stepper {
 public:
-  Stepper(const dyn::SecondOrderSystem& system, const Family& f) : system_(system), f_(f) {
+  Stepper(const dyn::SystemMatrices& initial, const dyn::SecondOrderSystem& system,
+          const Family& f)
+      : system_(system), f_(f), mats_(initial), lu_(initial.M) {
     const la::Index n = system.n_dofs();
     rhs_ = la::zeros(n);
     yp_ = la::zeros(n);
     vp_ = la::zeros(n);
+    work_ = la::zeros(n);
+    s_matrix_ = la::zeros(n, n);
+    factored_ = la::zeros(n, n);
   }
 
   StepResult step(const State& s, const double h, State& out) {
@@ -113,16 +122,29 @@ public:
     // Equilibrium at t_{n+1−α_f} (Eq. 36 for Newmark), solved for Ÿ_{n+1}.
     s_matrix_ = (1.0 - f_.alpha_m) * mats_.M + (wf * f_.gamma * h) * mats_.C +
                 (wf * f_.beta * h * h) * mats_.K;
-    rhs_ = mats_.F - f_.alpha_m * (mats_.M * s.a) -
-           mats_.C * (wf * vp_ + f_.alpha_f * s.v) - mats_.K * (wf * yp_ + f_.alpha_f * s.y);
+    // rhs = F − α_m M Ÿ_n − C (w_f Ṽ + α_f Ẏ_n) − K (w_f Ỹ + α_f Y_n), products into
+    // preallocated storage (noalias: no temporaries).
+    rhs_ = mats_.F;
+    if (f_.alpha_m != 0.0) {
+      rhs_.noalias() -= f_.alpha_m * (mats_.M * s.a);
+    }
+    work_ = wf * vp_ + f_.alpha_f * s.v;
+    rhs_.noalias() -= mats_.C * work_;
+    work_ = wf * yp_ + f_.alpha_f * s.y;
+    rhs_.noalias() -= mats_.K * work_;
     if (!s_matrix_.allFinite() || !rhs_.allFinite()) {
       return StepResult::non_finite;
     }
-    const la::LuSolver lu(s_matrix_);
-    if (lu.status() != la::Status::success) {
+    if (!has_factor_ || s_matrix_ != factored_) {
+      lu_.factor(s_matrix_);
+      factored_ = s_matrix_;
+      has_factor_ = true;
+      ++factorisations_;
+    }
+    if (lu_.pivot_status() != la::Status::success) {
       return StepResult::singular;
     }
-    out.a = lu.solve(rhs_);
+    lu_.solve(rhs_, out.a);
     out.y = yp_ + (h * h * f_.beta) * out.a;
     out.v = vp_ + (h * f_.gamma) * out.a;
     out.t = s.t + h;
@@ -131,15 +153,21 @@ public:
   }
 
   [[nodiscard]] const Family& parameters() const { return f_; }
+  [[nodiscard]] long factorisations() const { return factorisations_; }
 
 private:
   const dyn::SecondOrderSystem& system_;
   Family f_;
   dyn::SystemMatrices mats_;
+  la::LuSolver lu_;
   la::Matrix s_matrix_;
+  la::Matrix factored_;  // the matrix lu_ factorises
+  bool has_factor_ = false;
+  long factorisations_ = 0;
   la::Vector rhs_;
   la::Vector yp_;
   la::Vector vp_;
+  la::Vector work_;
 };
 
 /// The jerk rule of App. C II: the factor Δt_{n+1}/Δt_n from Eqs. (46)–(50).
@@ -155,10 +183,11 @@ double jerk_factor(const State& before, const State& after, const double h,
 
 }  // namespace
 
-bool initial_acceleration(const dyn::SecondOrderSystem& system, const double t,
-                          const la::Vector& y, const la::Vector& v, la::Vector& a) {
-  dyn::SystemMatrices m;
-  system.matrices(t, m);
+namespace {
+
+/// Eq. (42) with the matrices m already formed at t.
+bool equilibrium_acceleration(const dyn::SystemMatrices& m, const la::Vector& y,
+                              const la::Vector& v, la::Vector& a) {
   const la::Vector rhs = m.F - m.K * y - m.C * v;  // Eq. (42)
   if (!m.M.allFinite() || !rhs.allFinite()) {
     return false;
@@ -169,6 +198,15 @@ bool initial_acceleration(const dyn::SecondOrderSystem& system, const double t,
   }
   a = lu.solve(rhs);
   return true;
+}
+
+}  // namespace
+
+bool initial_acceleration(const dyn::SecondOrderSystem& system, const double t,
+                          const la::Vector& y, const la::Vector& v, la::Vector& a) {
+  dyn::SystemMatrices m;
+  system.matrices(t, m);
+  return equilibrium_acceleration(m, y, v, a);
 }
 
 Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
@@ -194,7 +232,9 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
   State current{options.t_start, y0, v0, la::zeros(n)};
   summary.t_reached = current.t;
   summary.final_state = current;
-  if (!initial_acceleration(system, current.t, current.y, current.v, current.a)) {
+  dyn::SystemMatrices initial_matrices;
+  system.matrices(current.t, initial_matrices);
+  if (!equilibrium_acceleration(initial_matrices, current.y, current.v, current.a)) {
     summary.status = Status::singular_system;
     summary.message = "the mass matrix at t = " + format_value(current.t) +
                       " s is numerically singular (initial accelerations, Eq. 42)";
@@ -218,7 +258,7 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
   emit(current, 0.0, 0.0);
   double next_output = options.t_start + options.output_interval;
 
-  Stepper stepper(system, family(options));
+  Stepper stepper(initial_matrices, system, family(options));
   const double err_coeff = std::abs(stepper.parameters().beta - 1.0 / 6.0);
   State trial{current.t, la::zeros(n), la::zeros(n), la::zeros(n)};
   double dt = std::min(options.dt, dt_cap);

@@ -4,8 +4,10 @@
 // solution). Runs are shortened or use a constant step where the published quantity does not
 // depend on the step control, so that every test stays fast in the coverage and ASan builds;
 // each such choice is stated where it is made.
+#include "dynamic_equations/beam_system.hpp"
 #include "flexb_test_support.hpp"
 #include "invariants/invariants.hpp"
+#include "rayleigh_damping/rayleigh_damping.hpp"
 #include "linear_algebra/linear_algebra.hpp"
 #include "time_integration/time_integration.hpp"
 #include "verification_catalogue/beam_runs.hpp"
@@ -15,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -383,5 +386,40 @@ TEST(Chapter4, CatalogueChecksPass) {
   ASSERT_EQ(checks.size(), 2U);
   for (const auto& c : checks) {
     EXPECT_EQ(c.verdict, verify::Verdict::pass) << c.id << ": " << c.computed;
+  }
+}
+
+// NFR-INT-1's speed-up of the damped runs: ω1, ω2 of the Rayleigh damping come from the exact
+// scaling ω ∝ 1/L² (one eigen-solve per model) instead of an eigen-solve at every L. The
+// damping coefficients the assembly uses must equal those from a direct eigen-solve at L to
+// round-off, for 4 and 10 elements over test case 1's lengths and beyond. Round-off here is
+// that of a backward-stable symmetric eigen-solve: the absolute error of λ is ~ε·λ_max, so
+// λ1 = ω1² carries a relative error ~ε·λ_max/λ1 (measured differences 1e-13 … 1e-12 with 10
+// elements); the bound is 64·ε·λ_max/λ1. With a tip mass (no such scaling: the tip mass does
+// not grow with L) the assembly must not use it — the comparison would fail by percents there.
+// @req NFR-INT-1 R-INT-1
+TEST(Chapter4, ScaledFrequenciesEqualDirectSolve) {
+  for (const int n : {4, 10}) {
+    for (const double tip_mass : {0.0, 0.002}) {
+      verify::BeamCase c = verify::yuh_young_test_case(1, true, n);
+      c.tip_mass = tip_mass;
+      const flexb::db::Model model = verify::make_model(c);
+      const flexb::dyn::BeamSystem sys(model);
+      flexb::dyn::SystemMatrices m;
+      for (const double L : {0.2, 0.365, 0.525, 1.0, 3.7}) {
+        const flexb::dyn::FormedTerms f = sys.assemble(flexb::db::AxialState{L, -0.1, 0.0}, m);
+        const flexb::dyn::ModalResult modes = flexb::dyn::natural_frequencies(model, L);
+        const auto xi = flexb::damp::yuh_young_ratios(L, modes.omega(0), modes.omega(1));
+        const auto rc =
+            flexb::damp::rayleigh_coefficients(xi.xi1, xi.xi2, modes.omega(0), modes.omega(1));
+        ASSERT_TRUE(f.damping);
+        const double w_ratio = modes.omega(modes.omega.size() - 1) / modes.omega(0);
+        const double tol = 64.0 * std::numeric_limits<double>::epsilon() * w_ratio * w_ratio;
+        EXPECT_TRUE(flexb::testing::near(f.alpha_c, rc.alpha, tol))
+            << n << " elements, m = " << tip_mass << ", L = " << L;
+        EXPECT_TRUE(flexb::testing::near(f.beta_c, rc.beta, tol))
+            << n << " elements, m = " << tip_mass << ", L = " << L;
+      }
+    }
   }
 }
