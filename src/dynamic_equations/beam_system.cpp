@@ -5,6 +5,7 @@
 #include "element_matrices/element_matrices.hpp"
 #include "rayleigh_damping/rayleigh_damping.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -28,12 +29,9 @@ bool frequencies_scale_with_length(const db::Model& model) {
   if (model.effects().tip_mass && model.spec().tip_mass != 0.0) {
     return false;
   }
-  for (const db::RegionSpec& r : model.regions()) {
-    if (r.length_offset != 0.0 || !(r.length_per_L > 0.0)) {
-      return false;
-    }
-  }
-  return true;
+  return std::ranges::all_of(model.regions(), [](const db::RegionSpec& r) {
+    return r.length_offset == 0.0 && r.length_per_L > 0.0;
+  });
 }
 
 /// The Rayleigh coefficients of the model at length L (4.2), (5.13); ω1, ω2 from the scaling

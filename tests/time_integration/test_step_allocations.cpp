@@ -61,7 +61,7 @@ long allocations(const flexb::dyn::BeamSystem& sys, integ::Options o, const doub
   const integ::Summary s = integ::integrate(sys, y0, v0, o, [&](const integ::Sample&) { ++steps; });
   const long after = g_allocations.load();
   EXPECT_EQ(s.status, integ::Status::completed);
-  EXPECT_GE(steps, 100);
+  EXPECT_GE(steps, 10);
   return after - before;
 }
 
@@ -80,10 +80,12 @@ TEST(StepAllocations, AStepAllocatesNothing) {
         o.method = method;
         o.control = control;
         o.dt = 1e-4;
-        o.jerk_critical = 1e-7;
-        o.tolerance = 1e-6;
-        const long n = allocations(sys, o, 0.02);
-        const long two_n = allocations(sys, o, 0.04);
+        o.jerk_critical = 1e-5;
+        o.tolerance = 1e-4;
+        // Short runs (≥ 10 steps each, asserted): the count is exact, so a few steps suffice,
+        // and the test stays fast in the coverage and ASan builds.
+        const long n = allocations(sys, o, 0.001);
+        const long two_n = allocations(sys, o, 0.002);
         EXPECT_EQ(two_n, n) << integ::to_string(method) << " " << integ::to_string(control)
                             << (damped ? " damped" : "");
       }
