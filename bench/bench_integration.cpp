@@ -7,7 +7,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -61,88 +60,51 @@ void BM_YuhYoungTestCase1(benchmark::State& state) {
   }
 }
 
-/// The tip deflection at t = k·0.01 s (cubic Hermite between accepted steps, from y and ẏ).
-std::vector<double> sampled_tip(const verify::BeamCase& c, const integ::Options& options,
-                                long& steps) {
-  const flexb::db::Model model = verify::make_model(c);
-  const flexb::dyn::BeamSystem sys(model);
-  const flexb::la::Index tip = model.free_dof(model.node_dof(model.tip_node(), 0));
-  const flexb::la::Vector y0 = verify::initial_deflection(c, model);
-  std::vector<double> out;
-  double t0 = 0.0;
-  double y_prev = y0(tip);
-  double v_prev = 0.0;
-  double next = 0.0;
-  const integ::Summary s = integ::integrate(
-      sys, y0, flexb::la::zeros(model.n_dofs()), options, [&](const integ::Sample& x) {
-        const double t1 = x.state.t;
-        const double y1 = x.state.y(tip);
-        const double v1 = x.state.v(tip);
-        while (next <= t1 + 1e-12) {
-          const double h = t1 - t0;
-          const double u = h > 0.0 ? (next - t0) / h : 1.0;
-          const double h00 = 2 * u * u * u - 3 * u * u + 1;
-          const double h10 = u * u * u - 2 * u * u + u;
-          const double h01 = -2 * u * u * u + 3 * u * u;
-          const double h11 = u * u * u - u * u;
-          out.push_back(h00 * y_prev + h10 * h * v_prev + h01 * y1 + h11 * h * v1);
-          next += 0.01;
-        }
-        t0 = t1;
-        y_prev = y1;
-        v_prev = v1;
-      });
-  steps = s.steps;
-  return out;
-}
-
-double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double e = 0.0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-    e = std::max(e, std::abs(a[i] - b[i]));
-  }
-  return e;
-}
-
-// At equal accuracy (max tip error against a converged reference, Δt = 2e-6 s), the steps of
-// the error-controlled Newmark against the jerk rule (J_cr = 1e-5) on test case 1 (damped):
-// the tolerance is bisected (in log) until the error matches the jerk run's within 10 %. The
-// counters report both step counts and their ratio (error / jerk).
+// At equal accuracy — the max tip error (samples every 10 ms) against a converged reference
+// (Richardson extrapolation of constant-step runs, h = 5e-4 s, verify::converged_tip_reference;
+// its own error estimate is reported) — the steps of the error-controlled Newmark against the
+// jerk rule (J_cr = 1e-5) on test case 1 (damped). The error-controlled steps at exactly the jerk
+// run's error are interpolated in (log error, log steps) between the two tolerances of the
+// quarter-decade sequence that bracket it (verify::work_at_error); the constant step likewise,
+// for comparison. Counters: steps, errors, ratio = error-controlled / jerk steps.
 void BM_ErrorVsJerkStepRatio(benchmark::State& state) {
+  constexpr double kInterval = 0.01;  // s
   const verify::BeamCase c = verify::yuh_young_test_case(1, true);
-  integ::Options ref = verify::thesis_options(c);
-  ref.control = integ::StepControl::constant;
-  ref.dt = 2e-6;
-  long ref_steps = 0;
-  const std::vector<double> reference = sampled_tip(c, ref, ref_steps);
-  long jerk_steps = 0;
-  const double jerk_error =
-      max_difference(sampled_tip(c, verify::thesis_options(c), jerk_steps), reference);
-  double lo = -10.0;
-  double hi = -2.0;
-  long error_steps = 0;
-  double error_error = 0.0;
-  integ::Options e = verify::thesis_options(c);
-  e.control = integ::StepControl::error;
-  for (int it = 0; it < 30; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    e.tolerance = std::pow(10.0, mid);
-    error_error = max_difference(sampled_tip(c, e, error_steps), reference);
-    if (std::abs(error_error / jerk_error - 1.0) < 0.1) {
-      break;
-    }
-    (error_error > jerk_error ? hi : lo) = mid;
+  const verify::TipReference reference = verify::converged_tip_reference(c, 5e-4, kInterval);
+  const verify::TipSamples jerk = verify::sampled_tip(c, verify::thesis_options(c), kInterval);
+  const double jerk_error = verify::max_difference(jerk.tip, reference.tip);
+  std::vector<double> tolerances;
+  std::vector<double> steps;
+  for (int k = 8; k <= 28; ++k) {
+    tolerances.push_back(std::pow(10.0, -0.25 * k));  // 1e-2 … 1e-7
+    steps.push_back(0.01 * std::pow(2.0, -0.25 * (k - 8)));  // 10 ms … 0.3 ms
   }
+  const auto error_run = [&](const double tol) {
+    integ::Options o = verify::thesis_options(c);
+    o.control = integ::StepControl::error;
+    o.tolerance = tol;
+    return verify::sampled_tip(c, o, kInterval);
+  };
+  const auto constant_run = [&](const double dt) {
+    integ::Options o = verify::thesis_options(c);
+    o.control = integ::StepControl::constant;
+    o.dt = dt;
+    return verify::sampled_tip(c, o, kInterval);
+  };
+  verify::WorkAtError error_work{};
+  verify::WorkAtError constant_work{};
   for (auto _ : state) {
-    long s = 0;
-    benchmark::DoNotOptimize(sampled_tip(c, e, s));
+    error_work = verify::work_at_error(error_run, tolerances, reference.tip, jerk_error);
+    constant_work = verify::work_at_error(constant_run, steps, reference.tip, jerk_error);
   }
-  state.counters["jerk_steps"] = static_cast<double>(jerk_steps);
-  state.counters["error_steps"] = static_cast<double>(error_steps);
-  state.counters["ratio"] = static_cast<double>(error_steps) / static_cast<double>(jerk_steps);
+  const auto jerk_steps = static_cast<double>(jerk.summary.steps);
+  state.counters["jerk_steps"] = jerk_steps;
   state.counters["jerk_error_m"] = jerk_error;
-  state.counters["error_error_m"] = error_error;
-  state.counters["tolerance"] = e.tolerance;
+  state.counters["reference_error_m"] = reference.error_estimate;
+  state.counters["error_steps"] = error_work.steps;
+  state.counters["ratio"] = error_work.steps / jerk_steps;
+  state.counters["constant_steps"] = constant_work.steps;
+  state.counters["constant_ratio"] = constant_work.steps / jerk_steps;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <boost/math/tools/toms748_solve.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -262,6 +263,114 @@ RunResult run_case(const BeamCase& c, const integ::Options& options, const RowOb
   };
   r.summary = integ::integrate(sys, y0, v0, options, sink, energy);
   return r;
+}
+
+TipSamples sampled_tip(const BeamCase& c, const integ::Options& options, const double interval) {
+  require_positive("verify::sampled_tip", "interval", interval, "s");
+  const db::Model model = make_model(c);
+  const dyn::BeamSystem sys(model);
+  const la::Index tip = model.free_dof(model.node_dof(model.tip_node(), 0));
+  const la::Vector y0 = initial_deflection(c, model);
+  TipSamples out;
+  double t0 = options.t_start;
+  double y_prev = y0(tip);
+  double v_prev = 0.0;
+  long k = 0;
+  const double slack = 1e-9 * interval;  // sample times within round-off of a step time
+  out.summary = integ::integrate(
+      sys, y0, la::zeros(model.n_dofs()), options, [&](const integ::Sample& x) {
+        const double t1 = x.state.t;
+        const double y1 = x.state.y(tip);
+        const double v1 = x.state.v(tip);
+        for (double next = options.t_start + static_cast<double>(k) * interval;
+             next <= t1 + slack; next = options.t_start + static_cast<double>(k) * interval) {
+          const double h = t1 - t0;
+          const double u = h > 0.0 ? std::min(1.0, (next - t0) / h) : 1.0;
+          // Cubic Hermite basis on [t0, t1].
+          const double h00 = (1.0 + 2.0 * u) * (1.0 - u) * (1.0 - u);
+          const double h10 = u * (1.0 - u) * (1.0 - u);
+          const double h01 = u * u * (3.0 - 2.0 * u);
+          const double h11 = u * u * (u - 1.0);
+          out.tip.push_back(h00 * y_prev + h10 * h * v_prev + h01 * y1 + h11 * h * v1);
+          ++k;
+        }
+        t0 = t1;
+        y_prev = y1;
+        v_prev = v1;
+      });
+  return out;
+}
+
+namespace {
+
+std::vector<double> constant_step_tip(const BeamCase& c, const double h, const double interval) {
+  integ::Options o = thesis_options(c);
+  o.control = integ::StepControl::constant;
+  o.dt = h;
+  return sampled_tip(c, o, interval).tip;
+}
+
+std::vector<double> richardson(const std::vector<double>& coarse, const std::vector<double>& fine) {
+  std::vector<double> r(std::min(coarse.size(), fine.size()));
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    r[i] = (4.0 * fine[i] - coarse[i]) / 3.0;  // second-order error eliminated
+  }
+  return r;
+}
+
+}  // namespace
+
+TipReference converged_tip_reference(const BeamCase& c, const double h, const double interval) {
+  require_positive("verify::converged_tip_reference", "h", h, "s");
+  const double ratio = interval / h;
+  require(std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio,
+          "verify::converged_tip_reference", "interval / h", ratio, "an integer");
+  const std::vector<double> y2h = constant_step_tip(c, 2.0 * h, interval);
+  const std::vector<double> yh = constant_step_tip(c, h, interval);
+  const std::vector<double> yh2 = constant_step_tip(c, 0.5 * h, interval);
+  TipReference r;
+  r.tip = richardson(yh, yh2);
+  r.error_estimate = max_difference(richardson(y2h, yh), r.tip);
+  return r;
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    e = std::max(e, std::abs(a[i] - b[i]));
+  }
+  return e;
+}
+
+WorkAtError work_at_error(const std::function<TipSamples(double)>& run,
+                          const std::vector<double>& parameters,
+                          const std::vector<double>& reference, const double target) {
+  WorkAtError w;
+  bool have_coarse = false;
+  for (const double p : parameters) {
+    const TipSamples s = run(p);
+    const double e = max_difference(s.tip, reference);
+    if (e > target) {
+      w.parameter_coarse = p;
+      w.steps_coarse = s.summary.steps;
+      w.error_coarse = e;
+      have_coarse = true;
+      continue;
+    }
+    w.parameter_fine = p;
+    w.steps_fine = s.summary.steps;
+    w.error_fine = e;
+    if (have_coarse && e > 0.0) {
+      const double slope = std::log(static_cast<double>(w.steps_fine) /
+                                    static_cast<double>(w.steps_coarse)) /
+                           std::log(w.error_fine / w.error_coarse);
+      w.steps = static_cast<double>(w.steps_coarse) *
+                std::exp(slope * std::log(target / w.error_coarse));
+      w.bracketed = true;
+    }
+    break;
+  }
+  return w;
 }
 
 BeamCase yuh_young_test_case(const int k, const bool damped, const int elements) {

@@ -118,6 +118,50 @@ struct RunResult {
 [[nodiscard]] RunResult run_case(const BeamCase& c, const integ::Options& options,
                                  const RowObserver& observer = {});
 
+/// The tip deflection of a run sampled at t_start + k·interval (k = 0, 1, … while ≤ t_end),
+/// by cubic Hermite interpolation between accepted states from Y and Ẏ (error O(h⁴) in the
+/// step h, below the integrator's O(h²)), and the run's summary.
+struct TipSamples {
+  std::vector<double> tip;  ///< m
+  integ::Summary summary;
+};
+/// Pre: interval finite > 0 (InvalidArgument).
+[[nodiscard]] TipSamples sampled_tip(const BeamCase& c, const integ::Options& options,
+                                     double interval);
+
+/// A converged reference of the sampled tip deflection: Richardson extrapolation
+/// (4 y_{h/2} − y_h)/3 of constant-step average-acceleration Newmark runs (a symmetric method:
+/// its error expands in h², so the extrapolation is O(h⁴) once h is in the asymptotic range),
+/// with its error estimated by the extrapolation from (2h, h). Pre: h finite > 0 and interval an
+/// integer multiple of h (the samples then fall on steps).
+struct TipReference {
+  std::vector<double> tip;      ///< m
+  double error_estimate = 0.0;  ///< max |R(h) − R(2h)|, m
+};
+[[nodiscard]] TipReference converged_tip_reference(const BeamCase& c, double h, double interval);
+
+/// max_k |a_k − b_k| over the common length.
+[[nodiscard]] double max_difference(const std::vector<double>& a, const std::vector<double>& b);
+
+/// The work of a step control at a given accuracy (NFR-INT-2): run(p) for the parameters p in
+/// order (tolerances or steps, from coarse to fine) until the max tip error against the
+/// reference falls to ≤ target; the steps at exactly the target error are interpolated
+/// linearly in (log error, log steps) between that run and the one before (for a second-order
+/// method log steps is close to linear in log error, slope −1/2).
+struct WorkAtError {
+  bool bracketed = false;  ///< two runs bracket the target (otherwise steps is 0)
+  double steps = 0.0;      ///< interpolated steps at the target error
+  double parameter_coarse = 0.0;  ///< the bracketing parameters, their steps and errors
+  double parameter_fine = 0.0;
+  long steps_coarse = 0;
+  long steps_fine = 0;
+  double error_coarse = 0.0;  ///< m
+  double error_fine = 0.0;    ///< m
+};
+[[nodiscard]] WorkAtError work_at_error(const std::function<TipSamples(double)>& run,
+                                        const std::vector<double>& parameters,
+                                        const std::vector<double>& reference, double target);
+
 /// Yuh & Young's test cases 1–4 (Table 4.1): L = L0 + vt + at²/2, 1.4 s, root force, their
 /// modal damping (5.13) when damped, 0.024 m initial tip deflection (Sec. 6.7.2).
 /// Pre: 1 ≤ k ≤ 4.
@@ -127,8 +171,9 @@ struct RunResult {
 [[nodiscard]] BeamCase yuh_young_simulation(int k, bool damped, int elements = 4);
 
 /// The Chapter 4 checks that need whole damped runs: App. C Table 1 (steps and Δt_min of eight
-/// runs) and Table 4.3 (the perturbation's late-amplitude reduction, a documented
-/// disagreement). Not part of all_checks() (which the coverage build evaluates in its tests);
+/// runs; their accuracy against a converged reference, with the undamped step counts), Table 4.3
+/// (the perturbation's late-amplitude reduction, a documented disagreement) and the 4-element
+/// beam's energy conservation over 10⁴ steps (R-INT-5). Not part of all_checks() (which the coverage build evaluates in its tests);
 /// `flexb verify` lists them after all_checks().
 [[nodiscard]] std::vector<Check> chapter4_long_checks();
 

@@ -6,23 +6,42 @@
 //    1, 3, 5, 7 (damped, as Sec. 4.1.1 says the runs were);
 //  - Sec. 4.1.4: the similarity run's maximum tip deviation (exact FE solution, 4 and 10
 //    elements);
-//  - Sec. 4.4, Table 4.3: the late-amplitude reduction by the axial perturbation.
+//  - Sec. 4.4, Table 4.3: the late-amplitude reduction by the axial perturbation;
+//  - the accuracy of Table 1's runs against a converged reference (R-RUN-8), with the undamped
+//    step counts in the quantity;
+//  - R-INT-5 with the thesis's 4-element mesh: energy conservation over 10⁴ steps.
 // Each check states its source and why its tolerance is what it is. The runs' data (beam,
 // profile, damping, initial deflection) are those of beam_runs.cpp.
 #include "dynamic_equations/beam_system.hpp"
 #include "verification_catalogue/beam_runs.hpp"
 #include "verification_catalogue/check.hpp"
 
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
 namespace flexb::verify {
 
 namespace {
+
+/// Two significant digits (for a quantity's text).
+std::string short_value(const double x) {
+  std::array<char, 32> buffer{};
+  (void)std::snprintf(buffer.data(), buffer.size(), "%.2g", x);
+  return buffer.data();
+}
+
+/// Max tip error of a run against the reference, plus the reference's own error estimate (so
+/// that an unconverged reference cannot make a run look accurate).
+double run_error(const TipSamples& run, const TipReference& reference) {
+  return max_difference(run.tip, reference.tip) + reference.error_estimate;
+}
 
 void table_one(std::vector<Check>& out) {
   struct Row {
@@ -57,6 +76,71 @@ void table_one(std::vector<Check>& out) {
                           r.summary.dt_min_after_start, 0.02 * row.dt_min,
                           "±2 %: printed to 3 digits; the start step depends on the inferred "
                           "beam data"));
+  }
+}
+
+/// R-RUN-8: the accuracy of Table 1's jerk-adaptive runs against a converged reference, and
+/// the step count of the same run without damping (reported in the check's quantity).
+void table_one_accuracy(std::vector<Check>& out) {
+  constexpr double kInterval = 0.01;  // s, tip samples
+  const std::array<std::pair<bool, int>, 8> kRows{{{false, 1}, {false, 2}, {false, 3}, {false, 4},
+                                                   {true, 1}, {true, 3}, {true, 5}, {true, 7}}};
+  for (const auto& [simulation, k] : kRows) {
+    const BeamCase c = simulation ? yuh_young_simulation(k, true) : yuh_young_test_case(k, true);
+    const BeamCase free = simulation ? yuh_young_simulation(k, false)
+                                     : yuh_young_test_case(k, false);
+    // Richardson reference from constant steps 5e-4/2.5e-4/1.25e-4 s (estimate ≤ 2.5e-6 m, a
+    // few % of the errors, measured).
+    const TipReference reference = converged_tip_reference(c, 2.5e-4, kInterval);
+    const TipSamples run = sampled_tip(c, thesis_options(c), kInterval);
+    double amplitude = 0.0;
+    for (const double y : reference.tip) {
+      amplitude = std::max(amplitude, std::abs(y));
+    }
+    const RunResult undamped = run_case(free, thesis_options(free));
+    const std::string id = "TableC1/" + c.id + "/tip_error";
+    out.push_back(compare(
+        id, "R-RUN-8",
+        std::string("App. C Table 1, ") + (simulation ? "simulation " : "test case ") +
+            std::to_string(k) + " (accuracy, not printed)",
+        "max |tip − converged reference| of the damped jerk run, " +
+            std::to_string(run.summary.steps) + " steps (reference estimate " +
+            short_value(reference.error_estimate) + " m; without damping the rule takes " +
+            std::to_string(undamped.summary.steps) + " steps) (m)",
+        0.0, run.summary.status == integ::Status::completed ? run_error(run, reference) : HUGE_VAL,
+        0.02 * amplitude,
+        "2 % of the run's largest |tip|: the Ch. 4 figures resolve about 1 % of full scale"));
+  }
+}
+
+/// R-INT-5 on the beam with the thesis's mesh: a constant-length (L = 0.6 m) undamped 4-element
+/// beam conserves the energy (4.5) over 10⁴ constant and ≥ 10⁴ jerk-varied steps.
+void energy_conservation(std::vector<Check>& out) {
+  BeamCase c;
+  c.id = "ConstantLength";
+  c.profile = kin::polynomial(0.6, 0.0, 0.0);
+  c.cause = db::Cause::acceleration_field;
+  c.t_end = 1.0;
+  for (const auto control : {integ::StepControl::constant, integ::StepControl::jerk}) {
+    integ::Options o = thesis_options(c);
+    o.control = control;
+    o.dt = 1e-4;
+    o.jerk_critical = 3e-6;  // ≥ 10⁴ variable steps with 4 elements (measured 1.6e4)
+    double e0 = -1.0;
+    double worst = 0.0;
+    const RunResult r = run_case(c, o, [&](const RunRow& row) {
+      if (e0 < 0.0) {
+        e0 = row.energy;
+      }
+      worst = std::max(worst, std::abs(row.energy - e0) / e0);
+    });
+    const std::string name(integ::to_string(control));
+    out.push_back(compare("R-INT-5/n4/" + name + "/energy_drift", "R-INT-5",
+                          "App. C (average acceleration), issue 5",
+                          "max |E − E0|/E0 over " + std::to_string(r.summary.steps) + " " + name +
+                              " steps, L = 0.6 m, undamped",
+                          0.0, r.summary.steps >= 10000 ? worst : HUGE_VAL, 1e-8,
+                          "exact in exact arithmetic; 1e-8 leaves room for 10⁴ steps of round-off"));
   }
 }
 
@@ -140,6 +224,8 @@ std::vector<Check> chapter4_checks() {
 std::vector<Check> chapter4_long_checks() {
   std::vector<Check> checks;
   table_one(checks);
+  table_one_accuracy(checks);
+  energy_conservation(checks);
   perturbation(checks);
   return checks;
 }

@@ -10,9 +10,11 @@
 #include "analytic_systems.hpp"
 #include "contracts/contracts.hpp"
 #include "flexb_test_support.hpp"
+#include "linear_solvers/linear_solvers.hpp"
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace integ = flexb::integ;
@@ -336,12 +338,104 @@ TEST(TimeIntegration, StepCollapseIsAStatus) {
   o.t_end = 2.0;
   o.dt = 1e-3;
   o.dt_floor = 1e-9;
-  const auto summary = integ::integrate(s, scalar(1.0), scalar(1.0), o);
-  EXPECT_TRUE(summary.status == integ::Status::step_collapse ||
-              summary.status == integ::Status::non_finite)
-      << integ::to_string(summary.status);
-  EXPECT_LT(summary.t_reached, 1.0);
-  EXPECT_GT(summary.t_reached, 0.9);
+  for (const auto control : {integ::StepControl::error, integ::StepControl::jerk}) {
+    o.control = control;
+    o.jerk_critical = 1e-6;
+    for (const double floor : {1e-6, 1e-4}) {
+      o.dt_floor = floor;
+      double last_t = -1.0;
+      double last_y = 0.0;
+      const auto summary =
+          integ::integrate(s, scalar(1.0), scalar(1.0), o, [&](const integ::Sample& x) {
+            last_t = x.state.t;
+            last_y = x.state.y(0);
+          });
+      const std::string what = std::string(integ::to_string(control)) + " floor " +
+                               std::to_string(floor);
+      // Exactly this status (not non_finite): the step falls below the floor while the state
+      // is finite (measured: y ≈ 20 … 1e4 at the stop).
+      EXPECT_EQ(summary.status, integ::Status::step_collapse) << what;
+      EXPECT_NE(summary.message.find("below the floor"), std::string::npos) << what;
+      EXPECT_LT(summary.t_reached, 1.0) << what;
+      EXPECT_GT(summary.t_reached, 0.9) << what;
+      // The history is kept up to the stop, and it is the solution: the last row is the last
+      // accepted state, within 1 % of y = 1/(1 − t) (the local error is controlled, not the
+      // global one; measured ≤ 0.2 %).
+      EXPECT_EQ(last_t, summary.t_reached) << what;
+      EXPECT_EQ(last_y, summary.final_state.y(0)) << what;
+      EXPECT_TRUE(flexb::testing::near(last_y, 1.0 / (1.0 - last_t), 0.01)) << what;
+    }
+  }
+}
+
+// The state overflows (ÿ = 10⁴ y grows like e^{100 t}: past 1e308 near t = 7.1 s) from finite
+// matrices: the run stops with non_finite at the last finite state, which it keeps.
+// @req R-INT-6
+TEST(TimeIntegration, OverflowOfTheStateIsNonFinite) {
+  const auto s = flexb::testing::sdof(1.0, 0.0, -1e4);
+  double last_t = -1.0;
+  const auto summary = integ::integrate(s, scalar(1.0), scalar(0.0), constant_options(0.01, 20.0),
+                                        [&](const integ::Sample& x) { last_t = x.state.t; });
+  EXPECT_EQ(summary.status, integ::Status::non_finite);
+  EXPECT_TRUE(summary.final_state.y.allFinite());
+  EXPECT_GT(summary.t_reached, 6.0);
+  EXPECT_LT(summary.t_reached, 7.2);
+  EXPECT_EQ(last_t, summary.t_reached);
+}
+
+// Generalised-α's defining property (Chung & Hulbert 1993, Sec. 3): the spectral radius of its
+// amplification matrix at ωΔt → ∞ is the chosen ρ∞ — in fact all three eigenvalues tend to −ρ∞.
+// The amplification matrix A of x = (y, Δt ẏ, Δt² ÿ) is built column by column from single
+// steps of ÿ + y = F(t) from the unit states (F(t_0) sets Ÿ_0 by equilibrium, F = 0 after), at
+// ωΔt = 10⁶. Its characteristic polynomial must be (λ + ρ∞)³: tr A = −3ρ∞, Σ principal 2×2
+// minors = 3ρ∞², det A = −ρ∞³ (these are smooth in A: error O(1/(ωΔt)), measured < 1e-10;
+// bound 1e-8). The spectral radius itself converges like δ^{1/3} for a triple root perturbed by
+// δ ~ 1/(ωΔt) (bound 1e-2; measured < 1e-4). Newmark (1/4, 1/2), whose Ÿ_{n+1} follows from
+// equilibrium alone, has λ(λ + 1)² there: tr −2, minors 1, det 0, ρ = 1. A wrong α_m or α_f
+// (e.g. the two swapped) fails every line.
+// @req R-INT-4
+TEST(TimeIntegration, GeneralizedAlphaSpectralRadiusAtInfinityIsRhoInfinity) {
+  const double h = 1e6;  // ω = 1
+  for (const double rho : {0.0, 0.3, 0.8, 1.0}) {
+    for (const auto method : {integ::Method::generalized_alpha, integ::Method::newmark}) {
+      if (method == integ::Method::newmark && rho != 1.0) {
+        continue;  // average acceleration: ρ∞ = 1
+      }
+      la::Matrix a(3, 3);
+      for (la::Index j = 0; j < 3; ++j) {
+        const double y0 = j == 0 ? 1.0 : 0.0;
+        const double v0 = j == 1 ? 1.0 / h : 0.0;
+        const double f0 = (j == 2 ? 1.0 / (h * h) : 0.0) + y0;  // Ÿ_0 = F(0) − y_0
+        const flexb::testing::FunctionSystem s(
+            1, [f0](const double t, flexb::dyn::SystemMatrices& m) {
+              m.M = la::Matrix::Constant(1, 1, 1.0);
+              m.C = la::zeros(1, 1);
+              m.K = la::Matrix::Constant(1, 1, 1.0);
+              m.F = la::Vector::Constant(1, t == 0.0 ? f0 : 0.0);
+            });
+        integ::Options o = constant_options(h, h);
+        o.method = method;
+        o.rho_infinity = rho;
+        const auto r = integ::integrate(s, scalar(y0), scalar(v0), o);
+        ASSERT_EQ(r.steps, 1);
+        a(0, j) = r.final_state.y(0);
+        a(1, j) = h * r.final_state.v(0);
+        a(2, j) = h * h * r.final_state.a(0);
+      }
+      const double trace = a.trace();
+      const double minors = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0) + a(0, 0) * a(2, 2) -
+                            a(0, 2) * a(2, 0) + a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1);
+      const double det = la::LuSolver(a).determinant();
+      const std::string what = std::string(integ::to_string(method)) + " rho " + std::to_string(rho);
+      const bool newmark = method == integ::Method::newmark;
+      EXPECT_NEAR(trace, newmark ? -2.0 : -3.0 * rho, 1e-8) << what;
+      EXPECT_NEAR(minors, newmark ? 1.0 : 3.0 * rho * rho, 1e-8) << what;
+      EXPECT_NEAR(det, newmark ? 0.0 : -rho * rho * rho, 1e-8) << what;
+      const la::GeneralEigenResult e = la::general_eigen(a, false);
+      ASSERT_EQ(e.status, la::Status::success);
+      EXPECT_NEAR(e.eigenvalues.cwiseAbs().maxCoeff(), rho, 1e-2) << what;
+    }
+  }
 }
 
 // Output decimation: rows at t_start, at each output interval and at the end; the observable is

@@ -423,3 +423,75 @@ TEST(Chapter4, ScaledFrequenciesEqualDirectSolve) {
     }
   }
 }
+
+// NFR-INT-2: at equal accuracy the error-controlled Newmark needs fewer steps than the jerk
+// rule. Test case 1 with its damping, shortened to 0.3 s so that the test stays seconds long in
+// the coverage build (the full 1.4 s run is bench_integration's BM_ErrorVsJerkStepRatio).
+// Accuracy = the max tip error, sampled every 10 ms, against a converged reference (Richardson
+// extrapolation R(h) of constant steps, h = 5e-4 s). The reference's error estimate |R(h) − R(2h)|
+// bounds the error of R(2h); R(h) is O(h⁴), 16× better, so an estimate < 20 % of the jerk run's
+// error leaves the reference < 1.3 % of it: it cannot decide the comparison (the ratio is the
+// same to 3 digits with h = 2.5e-4 and 1e-3 s). The error-controlled steps at exactly the jerk
+// run's error are interpolated in (log error, log steps) between the two bracketing tolerances
+// of a quarter-decade sequence (the earlier benchmark matched errors only within 10 %, which
+// for a second-order method is a 5 % difference in steps — as large as the effect). Measured:
+// jerk 411 steps, error control 374 (ratio 0.91), a constant step 0.78; over 1.4 s: 1289,
+// 1228 (0.953), 0.76. The assertion is the requirement's: ratio < 1.
+// @req NFR-INT-2 R-INT-3
+TEST(Chapter4, ErrorControlNeedsFewerStepsThanJerkAtEqualAccuracy) {
+  constexpr double kInterval = 0.01;  // s
+  verify::BeamCase c = verify::yuh_young_test_case(1, true);
+  c.t_end = 0.3;
+  const verify::TipReference reference = verify::converged_tip_reference(c, 5e-4, kInterval);
+  const verify::TipSamples jerk = verify::sampled_tip(c, verify::thesis_options(c), kInterval);
+  ASSERT_EQ(jerk.summary.status, integ::Status::completed);
+  const double jerk_error = verify::max_difference(jerk.tip, reference.tip);
+  EXPECT_LT(reference.error_estimate, 0.2 * jerk_error);
+  std::vector<double> tolerances;
+  for (int k = 16; k <= 24; ++k) {
+    tolerances.push_back(std::pow(10.0, -0.25 * k));  // 1e-4 … 1e-6
+  }
+  const verify::WorkAtError w = verify::work_at_error(
+      [&](const double tol) {
+        integ::Options o = verify::thesis_options(c);
+        o.control = integ::StepControl::error;
+        o.tolerance = tol;
+        return verify::sampled_tip(c, o, kInterval);
+      },
+      tolerances, reference.tip, jerk_error);
+  ASSERT_TRUE(w.bracketed);
+  // The interpolation is local: the bracketing runs lie within a factor 1.5 of the jerk's error.
+  EXPECT_LT(w.error_coarse, 1.5 * jerk_error);
+  EXPECT_GT(w.error_fine, jerk_error / 1.5);
+  EXPECT_LT(w.steps, static_cast<double>(jerk.summary.steps))
+      << "error control " << w.steps << " steps, jerk " << jerk.summary.steps;
+}
+
+// R-RUN-8: App. C Table 1's runs, the part the table does not print — their accuracy, and
+// what the step count would be without damping. Simulation 7 here (the shortest run); all eight
+// rows are checks of the catalogue's long list (TableC1/*/tip_error). Accuracy: max tip error
+// (every 10 ms) against a Richardson reference (h = 5e-4 s; estimate < 20 % of the error, so
+// the reference is < 1.3 % of it — see the test above; measured 13 %) below 2 % of the run's
+// largest |tip| (the Ch. 4 figures resolve about 1 % of their full scale; measured 0.13 %).
+// Without damping the jerk rule resolves the high modes that Yuh–Young's β_c K damps out, and
+// needs > 5× the steps (measured 1987 against 316; test cases: ≈ 21×), evidence that Table 1's
+// counts (297 here) come from damped runs, as Sec. 4.1.1 says.
+// @req R-RUN-8 R-RUN-5
+TEST(Chapter4, TableOneRunsAccuracyAndUndampedSteps) {
+  constexpr double kInterval = 0.01;  // s
+  const verify::BeamCase damped = verify::yuh_young_simulation(7, true);
+  const verify::TipReference reference = verify::converged_tip_reference(damped, 5e-4, kInterval);
+  const verify::TipSamples run =
+      verify::sampled_tip(damped, verify::thesis_options(damped), kInterval);
+  const double error = verify::max_difference(run.tip, reference.tip);
+  double amplitude = 0.0;
+  for (const double y : reference.tip) {
+    amplitude = std::max(amplitude, std::abs(y));
+  }
+  EXPECT_LT(reference.error_estimate, 0.2 * error);
+  EXPECT_LT(error, 0.02 * amplitude);
+  const verify::BeamCase undamped = verify::yuh_young_simulation(7, false);
+  const auto free = verify::run_case(undamped, verify::thesis_options(undamped));
+  ASSERT_EQ(free.summary.status, integ::Status::completed);
+  EXPECT_GT(free.summary.steps, 5 * run.summary.steps);
+}
