@@ -113,18 +113,38 @@ TEST(Chapter4, TableOneStepCountsAndMinimumStep) {
 }
 
 // Sec. 4.1.2, Figs. 4.9, 4.10: without damping the energy (4.5) rises in retraction (test
-// case 1) and falls in extrusion (test case 2). Shortened to 0.5 s with a constant Δt = 5e-4 s
-// (the sign of the change does not depend on the step control; measured ×1.27 and ×0.8).
+// case 1) and falls in extrusion (test case 2). Shortened to 0.5 s with a constant Δt = 1e-3 s
+// (the trend does not depend on the step control; measured ×1.27 and ×0.8 over 1.4 s). Not only
+// the end values: the energy's minimum and maximum over each 0.1 s window rise (fall) from
+// window to window — the steady trend the figures show (measured over the full 1.4 s too).
 // @req R-RUN-2 R-INV-1
 TEST(Chapter4, EnergyRisesInRetractionFallsInExtrusion) {
-  verify::BeamCase tc1 = verify::yuh_young_test_case(1, false);
-  tc1.t_end = 0.5;
-  const Balances retraction = balances(tc1, 1e-3, 1e-2);
-  EXPECT_GT(retraction.energy_end, 1.1 * retraction.energy_start);
-  verify::BeamCase tc2 = verify::yuh_young_test_case(2, false);
-  tc2.t_end = 0.5;
-  const Balances extrusion = balances(tc2, 1e-3, 1e-2);
-  EXPECT_LT(extrusion.energy_end, extrusion.energy_start);
+  const auto windows = [](const int k) {
+    verify::BeamCase c = verify::yuh_young_test_case(k, false);
+    c.t_end = 0.5;
+    integ::Options o = verify::thesis_options(c);
+    o.control = integ::StepControl::constant;
+    o.dt = 1e-3;
+    o.output_interval = 5e-3;
+    std::array<std::array<double, 2>, 5> w{};  // {min, max} per 0.1 s
+    for (auto& x : w) {
+      x = {HUGE_VAL, -HUGE_VAL};
+    }
+    (void)verify::run_case(c, o, [&](const verify::RunRow& row) {
+      const auto i = std::min<std::size_t>(4, static_cast<std::size_t>(row.sample.state.t / 0.1));
+      w[i] = {std::min(w[i][0], row.energy), std::max(w[i][1], row.energy)};
+    });
+    return w;
+  };
+  const auto retraction = windows(1);
+  const auto extrusion = windows(2);
+  for (std::size_t i = 1; i < 5; ++i) {
+    EXPECT_GT(retraction[i][0], retraction[i - 1][0]) << "window " << i;
+    EXPECT_GT(retraction[i][1], retraction[i - 1][1]) << "window " << i;
+    EXPECT_LT(extrusion[i][0], extrusion[i - 1][0]) << "window " << i;
+    EXPECT_LT(extrusion[i][1], extrusion[i - 1][1]) << "window " << i;
+  }
+  EXPECT_GT(retraction[4][1], 1.1 * retraction[0][1]);
 }
 
 // Sec. 4.1.3, Figs. 4.11–4.14, test case 1 without damping: the two sides of (4.6) agree within
