@@ -9,6 +9,10 @@ Usage: plot.py KIND CSV PNG [KIND CSV PNG ...]   (several plots, one start-up of
   work-precision  work-precision.csv (method, elements, tolerance, steps, cpu_seconds, error):
                   error against CPU time, log-log, one curve per method (and element count)
   checks          checks.csv of flexb verify --report: |computed - published| / tolerance
+  balances        history.csv of flexb run --invariants: both sides of the transverse (4.7),
+                  tangential (4.6) momentum balances and of the H_tt evolution (2.42)
+  run             history.csv of flexb run: tip deflection, L and energy in one figure, and
+                  the balances when the history has their columns
 The PNG is written to a temporary name and renamed, so a failed plot leaves no file.
 Exit status: 0 drawn, 1 bad data, 2 bad usage.
 """
@@ -115,8 +119,55 @@ def checks(header, rows, fig):
     ax.legend(fontsize="small")
 
 
+# The balances of flexb run --invariants: (title, left-hand side, right-hand sides).
+BALANCES = [("Transverse momentum (4.7)", "dP_dt", ["shear_root", "root_reaction"]),
+            ("Tangential momentum (4.6)", "dQ_dt", ["Q_rhs"]),
+            ("H_tt evolution (2.42)", "dH_dt", ["H_rhs"])]
+LABELS = {"dP_dt": "dP/dt", "shear_root": "EI Y_XXX(0)", "root_reaction": "root reaction",
+          "dQ_dt": "dQ/dt", "Q_rhs": "right-hand side", "dH_dt": "dH_tt/dt",
+          "H_rhs": "right-hand side"}
+
+
+def balance_axes(header, rows, axes):
+    t = column(header, rows, "t")
+    for ax, (title, lhs, rhs) in zip(axes, BALANCES):
+        ax.plot(t, column(header, rows, lhs), color="black", label=LABELS[lhs])
+        for name, style in zip(rhs, ["--", ":"]):
+            ax.plot(t, column(header, rows, name), style, label=LABELS[name])
+        ax.set_title(title, fontsize="medium")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small")
+    axes[-1].set_xlabel("time t [s]")
+
+
+def balances(header, rows, fig):
+    balance_axes(header, rows, [fig.add_subplot(3, 1, i) for i in (1, 2, 3)])
+
+
+def run(header, rows, fig):
+    with_balances = all(name in header for _, lhs, rhs in BALANCES for name in [lhs] + rhs)
+    n = 6 if with_balances else 3
+    t = column(header, rows, "t")
+    panels = [("tip_y", "tip deflection [m]", "tab:blue"),
+              ("L", "protruding length L [m]", "tab:orange"),
+              ("energy", "total energy [J]", "tab:green")]
+    first = None
+    for i, (name, label, colour) in enumerate(panels):
+        ax = fig.add_subplot(n, 1, i + 1, sharex=first)
+        first = first or ax
+        ax.plot(t, column(header, rows, name), color=colour)
+        ax.set_ylabel(label, fontsize="small")
+        ax.grid(True, alpha=0.3)
+    first.set_title("flexb run")
+    if with_balances:
+        balance_axes(header, rows, [fig.add_subplot(n, 1, i, sharex=first) for i in (4, 5, 6)])
+    else:
+        fig.axes[-1].set_xlabel("time t [s]")
+
+
 KINDS = {"history": history, "energy": energy, "loci": loci,
-         "work-precision": work_precision, "checks": checks}
+         "work-precision": work_precision, "checks": checks, "balances": balances, "run": run}
+HEIGHTS = {"balances": 9.0, "run": 12.0}
 
 
 def main(argv):
@@ -135,7 +186,7 @@ def draw(kind, csv_path, png):
         header, rows = read(csv_path)
         if not rows:
             raise ValueError(f"{csv_path}: no data rows")
-        height = 4.0 + (0.15 * len(rows) if kind == "checks" else 2.0)
+        height = HEIGHTS.get(kind, 4.0 + (0.15 * len(rows) if kind == "checks" else 2.0))
         fig = plt.figure(figsize=(8.0, min(height, 40.0)))
         KINDS[kind](header, rows, fig)
         fig.tight_layout()

@@ -2,7 +2,7 @@
 # flexb::cli::register_<name>(CLI::App&) and is found here; see README.md in this folder.
 # The modules the main program uses (module-guide/MG.md): add yours to this list.
 set(flexb_main_uses problem_definition output verification_catalogue dynamic_equations data_base
-                    linear_algebra contracts)
+                    linear_algebra contracts time_integration invariants)
 
 file(GLOB flexb_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 list(SORT flexb_commands)
@@ -29,22 +29,24 @@ std::vector<Registration> register_all(CLI::App& app) {
 }  // namespace flexb::cli
 " @ONLY)
 
+# The version line names the commit built: a custom target runs version.cmake on every build,
+# which rewrites the generated header only when `git describe` gives a new text (see there).
 find_program(flexb_git_executable git)  # git is a Debian package of tools/setup
-set(flexb_commit "unknown commit")
-if(flexb_git_executable)
-  execute_process(COMMAND ${flexb_git_executable} -C ${PROJECT_SOURCE_DIR} describe --always --dirty
-                  OUTPUT_VARIABLE flexb_git OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
-                  RESULT_VARIABLE flexb_git_failed)
-  if(NOT flexb_git_failed AND flexb_git)
-    set(flexb_commit "commit ${flexb_git} at configure time")
-  endif()
-endif()
+set(flexb_commit_header ${CMAKE_CURRENT_BINARY_DIR}/generated/flexb_build_commit.hpp)
+add_custom_target(flexb_build_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${flexb_commit_header}
+          -DGIT=${flexb_git_executable} -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
+  BYPRODUCTS ${flexb_commit_header}
+  COMMENT "flexb: the commit of the build (git describe)" VERBATIM)
+# What a target compiling command.cpp links for the header (flexb, tests/flexb).
+add_library(flexb_build_commit INTERFACE)
+target_include_directories(flexb_build_commit INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(flexb_build_commit flexb_build_commit_header)
 
 add_executable(flexb main.cpp command.cpp ${flexb_commands} ${CMAKE_CURRENT_BINARY_DIR}/registry.cpp)
 target_include_directories(flexb PRIVATE ${PROJECT_SOURCE_DIR}/src)
 foreach(u IN LISTS flexb_main_uses)
   target_link_libraries(flexb PRIVATE flexb_${u})
 endforeach()
-target_link_libraries(flexb PRIVATE CLI11::CLI11 flexb_warnings)
-target_compile_definitions(flexb PRIVATE FLEXB_VERSION="${PROJECT_VERSION}"
-                                         FLEXB_COMMIT="${flexb_commit}")
+target_link_libraries(flexb PRIVATE CLI11::CLI11 flexb_warnings flexb_build_commit)
+target_compile_definitions(flexb PRIVATE FLEXB_VERSION="${PROJECT_VERSION}")

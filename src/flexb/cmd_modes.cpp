@@ -19,12 +19,16 @@ namespace flexb::cli {
 
 namespace {
 
-struct ModesOptions {
-  std::string scene;
-  bool json = false;
-};
+CommandText help() {
+  return {"modes",
+          "Natural frequencies of the stationary beam at L = L(t_start) with the scene's "
+          "supports, tip mass and damping",
+          "flexb modes scenes/example-retraction.toml --json",
+          "Print one JSON object: frequencies_rad_s, frequencies_hz (ascending) and, with "
+          "damping, damping_ratios"};
+}
 
-int run_modes(const ModesOptions& o) {
+int run_modes(const SceneJsonOptions& o) {
   const scene::Scene s = scene::read_scene_file(o.scene);
   if (s.is_pipe()) {
     throw s.error("pipe", "a table",
@@ -68,8 +72,7 @@ int run_modes(const ModesOptions& o) {
     if (damped) {
       j.set("damping_ratios", out::Json::numbers(xi));
     }
-    std::cout << j.dump() << "\n";
-    return kSuccess;
+    return print_result(j.dump());
   }
   std::cout << "Natural frequencies of " << s.file << " at L = " << out::format_double(L)
             << " m (" << s.beam->elements << " elements, stationary):\n";
@@ -91,18 +94,6 @@ int run_modes(const ModesOptions& o) {
 
 }  // namespace
 
-Registration register_modes(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "modes",
-      "Natural frequencies of the stationary beam at L = L(t_start) with the scene's supports, "
-      "tip mass and damping");
-  auto opts = std::make_shared<ModesOptions>();
-  cmd->add_option("scene", opts->scene, "The scene file (TOML)")->required();
-  cmd->add_flag("--json", opts->json,
-                "Print one JSON object: frequencies_rad_s, frequencies_hz (ascending) and, with "
-                "damping, damping_ratios");
-  set_example(*cmd, "flexb modes scenes/example-retraction.toml --json");
-  return {cmd, [opts] { return run_modes(*opts); }};
-}
+Registration register_modes(CLI::App& app) { return register_scene_json(app, help(), run_modes); }
 
 }  // namespace flexb::cli

@@ -10,17 +10,21 @@
 namespace flexb::cli {
 
 namespace {
-struct SceneCheckOptions {
-  std::string scene;
-  bool json = false;
-};
-
 out::Json effects_json(const scene::Scene& s) {
   const std::vector<std::string> names = s.effects.names();
   return out::Json::strings(names);
 }
 
-int scene_check(const SceneCheckOptions& o) {
+CommandText help() {
+  return {"scene-check",
+          "Validate a scene and print it resolved: every default filled in, the derived "
+          "quantities (rho_A, EI, tip mass, U at the start) and the effects that will be "
+          "modelled",
+          "flexb scene-check scenes/example-retraction.toml",
+          "Print the derived quantities and effects as JSON"};
+}
+
+int scene_check(const SceneJsonOptions& o) {
   const scene::Scene s = scene::read_scene_file(o.scene);
   if (!o.json) {
     std::cout << scene::resolved_toml(s);
@@ -43,21 +47,12 @@ int scene_check(const SceneCheckOptions& o) {
         .set("tip_mass_ratio", d.tip_mass_ratio);
     j.set("derived", std::move(derived));
   }
-  std::cout << j.dump() << "\n";
-  return kSuccess;
+  return print_result(j.dump());
 }
 }  // namespace
 
 Registration register_scene_check(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "scene-check",
-      "Validate a scene and print it resolved: every default filled in, the derived quantities "
-      "(rho_A, EI, tip mass, U at the start) and the effects that will be modelled");
-  auto opts = std::make_shared<SceneCheckOptions>();
-  cmd->add_option("scene", opts->scene, "The scene file (TOML)")->required();
-  cmd->add_flag("--json", opts->json, "Print the derived quantities and effects as JSON");
-  set_example(*cmd, "flexb scene-check scenes/example-retraction.toml");
-  return {cmd, [opts] { return scene_check(*opts); }};
+  return register_scene_json(app, help(), scene_check);
 }
 
 }  // namespace flexb::cli

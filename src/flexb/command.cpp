@@ -3,6 +3,11 @@
 
 #include "output/output.hpp"
 
+#include "flexb_build_commit.hpp"  // generated at build time (version.cmake)
+
+#include <iostream>
+#include <utility>
+
 namespace flexb::cli {
 
 void AnalysisOptions::add_to(CLI::App& command) {
@@ -21,6 +26,26 @@ void set_example(CLI::App& command, const std::string& example) {
   command.footer("\nExample:\n  " + example + "\n");
 }
 
-std::string version() { return std::string("flexb ") + FLEXB_VERSION + " (" + FLEXB_COMMIT + ")"; }
+void add_scene_argument(CLI::App& command, std::string& scene) {
+  command.add_option("scene", scene, "The scene file (TOML)")->required();
+}
+
+Registration register_scene_json(CLI::App& app, const CommandText& text,
+                                 std::function<int(const SceneJsonOptions&)> run) {
+  return make_registration<SceneJsonOptions>(
+      app, text.name, text.description, text.example,
+      [&text](CLI::App& cmd, SceneJsonOptions& opts) {
+        add_scene_argument(cmd, opts.scene);
+        cmd.add_flag("--json", opts.json, text.json_help);
+      },
+      std::move(run));
+}
+
+int print_result(const std::string& text) {
+  std::cout << text << "\n";
+  return kSuccess;
+}
+
+std::string version() { return std::string("flexb ") + FLEXB_VERSION + " (" + kBuildCommit + ")"; }
 
 }  // namespace flexb::cli

@@ -13,6 +13,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 
 namespace flexb::cli {
@@ -55,6 +56,49 @@ private:
 
 /// Adds a "Example:" footer to the subcommand's --help.
 void set_example(CLI::App& command, const std::string& example);
+
+/// Adds the required positional argument `scene` (the scene file) to command.
+void add_scene_argument(CLI::App& command, std::string& scene);
+
+/// The options of a command that reads one scene and prints text or, with --json, one JSON
+/// object (scene-check, modes).
+struct SceneJsonOptions {
+  std::string scene;
+  bool json = false;
+};
+
+/// What --help says about a subcommand.
+struct CommandText {
+  std::string name;
+  std::string description;
+  std::string example;
+  std::string json_help;  ///< the --json flag's help (scene-and-JSON commands)
+};
+
+/// Registers a scene-and-JSON command: the positional scene, --json, the example; the action
+/// is run(options).
+[[nodiscard]] Registration register_scene_json(CLI::App& app, const CommandText& text,
+                                               std::function<int(const SceneJsonOptions&)> run);
+
+/// Prints text and a newline on standard output; returns kSuccess (the end of every printing
+/// action).
+int print_result(const std::string& text);
+
+/// The registration every subcommand writes, once: adds the subcommand `name` with its
+/// description, lets add_options(CLI::App&, Options&) declare its options on an Options object
+/// owned by the action (so it outlives parsing), adds the example, and returns the action
+/// `run(const Options&)`. Options must be default-constructible.
+template <class Options, class AddOptions, class Run>
+[[nodiscard]] Registration make_registration(CLI::App& app, const std::string& name,
+                                             const std::string& description,
+                                             const std::string& example,
+                                             const AddOptions& add_options, const Run& run) {
+  CLI::App* command = app.add_subcommand(name, description);
+  auto options = std::make_shared<Options>();
+  add_options(*command, *options);
+  set_example(*command, example);
+  return {command, [options, run] { return run(*options); }};
+}
 
 /// The version line: "flexb 0.1.0 (<git commit>)".
 [[nodiscard]] std::string version();

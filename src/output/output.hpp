@@ -186,6 +186,10 @@ enum class PlotKind {
   loci,            ///< eigenvalue loci: real and imaginary parts against U (loci CSV)
   work_precision,  ///< error against CPU time, log–log, one curve per method
   checks,          ///< verification: |computed − published| / tolerance per check
+  run,             ///< one figure of a run: tip deflection, L and energy against time, and the
+                   ///< balances when history.csv has their columns (flexb run --plot=FILE)
+  balances,        ///< both sides of (4.7), (4.6), (2.42) against time (history.csv with
+                   ///< dP_dt, shear_root, root_reaction, dQ_dt, Q_rhs, dH_dt, H_rhs)
 };
 
 [[nodiscard]] const char* to_string(PlotKind kind);

@@ -26,6 +26,10 @@ const char* to_string(const PlotKind kind) {
       return "work-precision";
     case PlotKind::checks:
       return "checks";
+    case PlotKind::run:
+      return "run";
+    case PlotKind::balances:
+      return "balances";
   }
   return "?";
 }

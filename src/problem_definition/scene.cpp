@@ -150,8 +150,11 @@ constexpr Names<Support, 3> kSupports{
     {{{"free", Support::free}, {"pinned", Support::pinned}, {"clamped", Support::clamped}}}};
 constexpr Names<DampingModel, 1> kDampingModels{{{{"yuh-young", DampingModel::yuh_young}}}};
 constexpr Names<InitialShape, 1> kShapes{{{{"similarity-1", InitialShape::similarity_1}}}};
-constexpr Names<StepControl, 2> kSteps{
-    {{{"adaptive", StepControl::adaptive}, {"constant", StepControl::constant}}}};
+constexpr Names<StepControl, 3> kSteps{{{{"adaptive", StepControl::adaptive},
+                                          {"constant", StepControl::constant},
+                                          {"error", StepControl::error}}}};
+constexpr Names<Method, 2> kMethods{
+    {{{"newmark", Method::newmark}, {"generalized-alpha", Method::generalized_alpha}}}};
 constexpr Names<Direction, 2> kDirections{
     {{{"extrusion", Direction::extrusion}, {"retraction", Direction::retraction}}}};
 constexpr Names<PipeSupports, 3> kPipeSupports{{{{"pinned-pinned", PipeSupports::pinned_pinned},
@@ -163,7 +166,8 @@ constexpr Names<SectionShape, 4> kShapesOfSection{
       {"hollow-circle", SectionShape::hollow_circle},
       {"hollow-rectangle", SectionShape::hollow_rectangle}}}};
 
-/// The keys each table may hold (SCENES.md v1, plus time.start).
+/// The keys each table may hold (SCENES.md v1, plus time.start, time.method, time.rho_inf,
+/// time.tolerance, time.dt_floor).
 struct Schema {
   std::string_view table;
   std::vector<std::string_view> keys;
@@ -179,7 +183,9 @@ const std::vector<Schema>& schemas() {
       {"tip", {"support", "mass", "mass_ratio"}},
       {"damping", {"modal_ratios", "model"}},
       {"initial", {"tip_deflection", "shape"}},
-      {"time", {"start", "end", "step", "dt", "jerk_critical", "output_interval"}},
+      {"time",
+       {"start", "end", "step", "dt", "jerk_critical", "output_interval", "method", "rho_inf",
+        "tolerance", "dt_floor"}},
       {"stability", {"U_max", "direction", "frozen_L"}},
       {"pipe", {"supports", "beta", "elements"}},
   };
@@ -684,6 +690,25 @@ private:
         number_in(t, "time", "jerk_critical", positive(1.0, ""), Time{}.jerk_critical);
     tm.output_interval = number_in(t, "time", "output_interval",
                                    {0.0, span, false, false, "s (0: every step)"}, 0.0);
+    tm.method = choice(t, "time", "method", kMethods).value_or(Method::newmark);
+    // Keys that mean something only with one method or step control are refused elsewhere:
+    // a value that would be silently ignored is a typo's twin.
+    const auto only_with = [&](const char* key, const bool allowed, const char* condition) {
+      if (!allowed && t.contains(key)) {
+        fail(join("time", key), *t.get(key), show(*t.get(key)),
+             std::string("no time.") + key + " unless " + condition);
+      }
+    };
+    only_with("rho_inf", tm.method == Method::generalized_alpha,
+              "time.method = \"generalized-alpha\"");
+    only_with("tolerance", tm.step == StepControl::error, "time.step = \"error\"");
+    only_with("dt_floor", tm.step != StepControl::constant,
+              "time.step is \"adaptive\" or \"error\" (a constant step has no floor)");
+    tm.rho_inf = number_in(t, "time", "rho_inf", {0.0, 1.0, false, false, ""}, Time{}.rho_inf);
+    tm.tolerance = number_in(t, "time", "tolerance", positive(1.0, "(relative)"), Time{}.tolerance);
+    tm.dt_floor = number_in(t, "time", "dt_floor",
+                            {0.0, tm.dt, false, true, "s (below time.dt; 0: 1e-12 (end - start))"},
+                            0.0);
     scene_.time = tm;
   }
 
@@ -998,6 +1023,7 @@ const char* to_string(const DampingModel m) {
   return "?";
 }
 const char* to_string(const StepControl s) { return kSteps.name(s).data(); }
+const char* to_string(const Method m) { return kMethods.name(m).data(); }
 const char* to_string(const Direction d) { return kDirections.name(d).data(); }
 const char* to_string(const PipeSupports s) { return kPipeSupports.name(s).data(); }
 const char* to_string(const SectionShape s) { return kShapesOfSection.name(s).data(); }

@@ -129,15 +129,24 @@ struct Initial {
   double tip_deflection = 0.0;  ///< m; 0 (the default) starts at rest, undeflected
 };
 
-enum class StepControl { adaptive, constant };
+/// time.step: the thesis's jerk rule ("adaptive"), a fixed step ("constant"), or local-error
+/// control with step rejection ("error", key added beyond SCENES.md).
+enum class StepControl { adaptive, constant, error };
+/// time.method (key added beyond SCENES.md): Newmark (1/4, 1/2) or generalised-α.
+enum class Method { newmark, generalized_alpha };
 
 struct Time {
   double start = 0.0;            ///< s (key added beyond SCENES.md; required > 0 for parabolic)
   double end = 0.0;              ///< s, > start
   StepControl step = StepControl::adaptive;
-  double dt = 1.0e-6;            ///< s, initial (adaptive) or fixed (constant) step
+  double dt = 1.0e-6;            ///< s, initial (adaptive, error) or fixed (constant) step
   double jerk_critical = 1.0e-5; ///< J_cr (App. C, Eqs. 46–50)
   double output_interval = 0.0;  ///< s; 0: a history row every step
+  // Keys added beyond SCENES.md (interfaces/problem_definition.md):
+  Method method = Method::newmark;
+  double rho_inf = 0.8;          ///< ρ∞ of generalised-α, [0, 1] (only with that method)
+  double tolerance = 1.0e-4;     ///< relative local-error tolerance (only with step = "error")
+  double dt_floor = 0.0;         ///< s; a step below it is a step collapse; 0: 1e-12 (end − start)
 };
 
 enum class Direction { extrusion, retraction };
@@ -254,6 +263,7 @@ inline constexpr int kMaxElements = 1000;
 [[nodiscard]] const char* to_string(Support s);
 [[nodiscard]] const char* to_string(DampingModel m);
 [[nodiscard]] const char* to_string(StepControl s);
+[[nodiscard]] const char* to_string(Method m);
 [[nodiscard]] const char* to_string(Direction d);
 [[nodiscard]] const char* to_string(PipeSupports s);
 [[nodiscard]] const char* to_string(SectionShape s);

@@ -128,7 +128,18 @@ void write_beam_scene(std::ostream& o, const Scene& s) {
     o << "[time]\nstart = " << num(t.start) << "\nend = " << num(t.end)
       << "\nstep = " << str(to_string(t.step)) << "\ndt = " << num(t.dt)
       << "\njerk_critical = " << num(t.jerk_critical)
-      << "\noutput_interval = " << num(t.output_interval) << "\n\n";
+      << "\noutput_interval = " << num(t.output_interval)
+      << "\nmethod = " << str(to_string(t.method));
+    if (t.method == Method::generalized_alpha) {
+      o << "\nrho_inf = " << num(t.rho_inf);
+    }
+    if (t.step == StepControl::error) {
+      o << "\ntolerance = " << num(t.tolerance);
+    }
+    if (t.step != StepControl::constant) {
+      o << "\ndt_floor = " << num(t.dt_floor);
+    }
+    o << "\n\n";
   } else {
     o << "# [time]: none (flexb run needs it)\n\n";
   }

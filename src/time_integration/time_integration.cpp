@@ -42,6 +42,7 @@ std::string_view to_string(const Status status) {
     case Status::non_finite: return "stopped: non-finite state";
     case Status::step_collapse: return "stopped: step collapse";
     case Status::singular_system: return "stopped: singular system";
+    case Status::interrupted: return "stopped: interrupted";
   }
   return "unknown";
 }
@@ -251,7 +252,7 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
 
   const auto emit = [&](const State& s, const double h, const double err) {
     if (sink) {
-      sink(Sample{s, h, err});
+      sink(Sample{s, h, err, summary.steps});
       ++summary.sink_calls;
     }
   };
@@ -271,6 +272,12 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
   double last_clipped_h = 0.0;
 
   while (options.t_end - current.t > eps_t) {
+    if (options.stop_requested && options.stop_requested()) {
+      summary.status = Status::interrupted;
+      summary.message = "interrupted at t = " + format_value(current.t) + " s after " +
+                        std::to_string(summary.steps) + " steps";
+      break;
+    }
     const double remaining = options.t_end - current.t;
     double h = dt;
     bool clipped = false;

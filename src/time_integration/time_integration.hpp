@@ -57,6 +57,7 @@ enum class Status {
   non_finite,      ///< a NaN or ±inf appeared in the state; stopped at the last finite state
   step_collapse,   ///< the adaptive step fell below the floor Δt_floor
   singular_system, ///< M at t_0 or the effective matrix K̂ was numerically singular
+  interrupted,     ///< Options::stop_requested returned true; stopped at the last accepted state
 };
 
 [[nodiscard]] std::string_view to_string(Method method);
@@ -84,6 +85,10 @@ struct Options {
   /// Call the sink at t_start, at the first step at or after every multiple of this interval
   /// and at the last step; 0 → every step.
   double output_interval = 0.0;
+
+  /// Asked before every step attempt; true stops the run with Status::interrupted at the last
+  /// accepted state (e.g. a SIGINT seen by the caller). Empty: never asked.
+  std::function<bool()> stop_requested;
 };
 
 /// The state at one instant: Y, Ẏ, Ÿ (units of the DOFs, per s, per s²).
@@ -99,6 +104,7 @@ struct Sample {
   const State& state;
   double dt;
   double error_estimate;  ///< this step's relative local error estimate ‖e‖∞ / S
+  long steps;             ///< accepted steps so far (0 at t_start)
 };
 
 using Sink = std::function<void(const Sample&)>;

@@ -1,0 +1,581 @@
+// Tests of `flexb run` (requirements/functional/command.md R-CLI-8…11, R-OUT-6; R-INT-6, R-INT-7,
+// R-OUT-1, R-OUT-2, R-OUT-4, R-EFF-2, R-CLI-2, R-CLI-7).
+//
+// Test plan: the real binary runs on short copies of the shipped Chapter 4 scenes (time.end cut
+// to a few hundredths of a second, written into the test's own directory) so that each test
+// takes seconds in the coverage and ASan builds. Expected values come from the contract
+// (SCENES.md: the columns, the keys, the statuses, the exit statuses), from the integrator's
+// stated output rule (one row at t_start, one at the first step at or after each multiple of
+// time.output_interval, one at the end) and from identities (tip.mass = 0 and no [tip] must give
+// byte-identical histories; the consistent root reaction equals dP/dt at every row). Early stops
+// are provoked through scenes: a J_cr of 1e-300 makes every step a quarter of the last (step
+// collapse), ρA = 1e-300 with EI = 1e12 makes the initial accelerations overflow (nan), SIGINT
+// and SIGTERM sent to the running process (interrupted). The scene keys of [time] added for
+// `flexb run` are read in-process.
+#include "flexb_runner.hpp"
+#include "flexb_test_support.hpp"
+#include "problem_definition/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+using flexb::testing::run_flexb;
+using flexb::testing::slurp;
+
+namespace {
+
+const fs::path kScenes = fs::path(FLEXB_SOURCE_DIR) / "scenes";
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/// A fresh directory for one test.
+fs::path test_dir(const std::string& name) {
+  const fs::path d = fs::path(FLEXB_BINARY_DIR) / "test_run" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// A copy of a shipped scene with [time] keys replaced (key → value text; a key the scene lacks
+/// is added at the end of [time], the last table of every ch4 scene) and extra tables appended.
+fs::path scene_copy(const fs::path& dir, const std::string& shipped,
+                    const std::map<std::string, std::string>& time_keys,
+                    const std::string& extra_tables = {}, const std::string& name = {}) {
+  std::string text = slurp(kScenes / shipped);
+  for (const auto& [key, value] : time_keys) {
+    const std::regex line("(^|\n)" + key + " *=[^\n]*");
+    if (std::regex_search(text, line)) {
+      text = std::regex_replace(text, line, "$1" + key + " = " + value,
+                                std::regex_constants::format_first_only);
+    } else {
+      text += "\n" + key + " = " + value + "\n";
+    }
+  }
+  const fs::path p = dir / (name.empty() ? shipped : name);
+  std::ofstream(p) << text << "\n" << extra_tables;
+  return p;
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  [[nodiscard]] std::size_t col(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) {
+        return i;
+      }
+    }
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+};
+
+Csv read_csv(const fs::path& p) {
+  Csv c;
+  std::ifstream in(p);
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(s, cell, ',')) {
+      cells.push_back(cell);
+    }
+    if (first) {
+      c.header = cells;
+      first = false;
+      continue;
+    }
+    std::vector<double> row;
+    for (const auto& x : cells) {
+      row.push_back(std::strtod(x.c_str(), nullptr));
+    }
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
+/// The number after "key": in a pretty-printed summary.json (NaN when absent or not a number).
+double json_number(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": (-?[0-9][0-9.eE+-]*)");
+  std::smatch m;
+  return std::regex_search(json, m, re) ? std::stod(m[1].str()) : NAN;
+}
+
+std::string json_string(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": \"([^\"]*)\"");
+  std::smatch m;
+  return std::regex_search(json, m, re) ? m[1].str() : std::string("(absent)");
+}
+
+/// Names in dir, hidden ones included.
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+const std::vector<std::string> kSummaryKeys{
+    "status",      "effects",      "steps",      "dt_min",         "dt_max",
+    "cpu_seconds", "energy_start", "energy_end", "error_estimate", "max_local_error",
+    "growth",      "t_reached",    "version"};
+
+}  // namespace
+
+// @req R-CLI-8 R-INT-7 R-OUT-2 R-OUT-1
+// A short test case 1: history.csv has the contract's header, a row at t = 0, one at the first
+// step at or after each multiple of output_interval and the end; summary.json has every key of
+// the contract; the directory holds exactly the two files (no temporary left).
+TEST(FlexbRun, WritesTheStreamedHistoryAndTheSummary) {
+  const fs::path dir = test_dir("history");
+  const double end = 0.05;
+  const double interval = 1e-3;
+  const fs::path scene = scene_copy(dir, "ch4-yuh-young-tc1.toml",
+                                    {{"end", "0.05"}, {"output_interval", "1.0e-3"}});
+  const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << "no progress line when stderr is not a terminal: " << r.err;
+  EXPECT_EQ(listing(dir / "out"), (std::vector<std::string>{"history.csv", "summary.json"}));
+
+  const Csv h = read_csv(dir / "out" / "history.csv");
+  EXPECT_EQ(h.header, (std::vector<std::string>{"t", "L", "tip_y", "energy", "dt",
+                                                "error_estimate"}));
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  for (const auto& key : kSummaryKeys) {
+    EXPECT_TRUE(contains(summary, "\"" + key + "\":")) << key << " missing:\n" << summary;
+  }
+  EXPECT_EQ(json_string(summary, "status"), "completed");
+  EXPECT_TRUE(contains(summary, "\"axial-motion\"")) << summary;
+  EXPECT_TRUE(contains(summary, "\"physical-damping\"")) << summary;
+  const double dt_max = json_number(summary, "dt_max");
+  const double steps = json_number(summary, "steps");
+  // Every step is shorter than the interval here (dt_max < 1e-3), so each of the
+  // N = end/interval = 50 multiples gives exactly one row, the 50th being the end itself.
+  ASSERT_LT(dt_max, interval) << summary;
+  ASSERT_EQ(h.rows.size(), 51U);
+  EXPECT_EQ(h.rows.front()[h.col("t")], 0.0);
+  EXPECT_NEAR(h.rows.back()[h.col("t")], end, 1e-12 * end) << "the last step lands on t_end";
+  for (std::size_t k = 1; k < h.rows.size(); ++k) {
+    const double t = h.rows[k][h.col("t")];
+    // The first step at or after k·interval (1e-9·interval: the integrator's round-off guard).
+    EXPECT_GE(t, static_cast<double>(k) * interval * (1.0 - 1e-9)) << "row " << k;
+    EXPECT_LE(t, static_cast<double>(k) * interval + dt_max) << "row " << k;
+  }
+  EXPECT_GT(steps, static_cast<double>(h.rows.size())) << "rows are a sample of the steps";
+  EXPECT_EQ(json_number(summary, "history_rows"), 51.0);
+  // The summary's energies are the first and last rows' (same function, same state: exact).
+  EXPECT_EQ(json_number(summary, "energy_start"), h.rows.front()[h.col("energy")]);
+  EXPECT_EQ(json_number(summary, "energy_end"), h.rows.back()[h.col("energy")]);
+  EXPECT_EQ(h.rows.front()[h.col("L")], 0.525);
+  EXPECT_EQ(h.rows.front()[h.col("tip_y")], 0.024);
+  // L = L0 + v t exactly up to round-off of the profile's evaluation.
+  EXPECT_NEAR(h.rows.back()[h.col("L")], 0.525 - 0.1145 * end, 1e-14);
+}
+
+// @req R-CLI-8 R-CLI-7
+// --invariants adds both sides of (4.7), (4.6) and (2.42); the consistent root reaction equals
+// dP/dt at every row (the FE identity of Sec. 4.1.3 that the invariants module states; it holds
+// without physical damping, which the reaction leaves out: the undamped App. F scene).
+TEST(FlexbRun, InvariantsAddTheBalances) {
+  const fs::path dir = test_dir("invariants");
+  const fs::path scene = scene_copy(dir, "ch4-divergence-appf.toml",
+                                    {{"end", "0.02"}, {"output_interval", "5.0e-3"}});
+  const auto r =
+      run_flexb({"run", scene.string(), "--out", (dir / "out").string(), "--invariants", "-q"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Csv h = read_csv(dir / "out" / "history.csv");
+  EXPECT_EQ(h.header, (std::vector<std::string>{"t", "L", "tip_y", "energy", "dt",
+                                                "error_estimate", "P", "dP_dt", "shear_root",
+                                                "root_reaction", "Q", "dQ_dt", "Q_rhs", "H_tt",
+                                                "dH_dt", "H_rhs"}));
+  ASSERT_GE(h.rows.size(), 4U);
+  for (const auto& row : h.rows) {
+    const double lhs = row[h.col("dP_dt")];
+    const double reaction = row[h.col("root_reaction")];
+    // dP/dt is a Richardson central difference (O(ε⁴), ε = 1e-6 s) of an exact quadrature, and
+    // the reaction equals it when the free rows are in equilibrium, which Newmark enforces at
+    // every accepted state to the LU solve's round-off: 1e-6 relative leaves orders of room.
+    EXPECT_NEAR(lhs, reaction, 1e-6 * std::abs(reaction)) << "t = " << row[0];
+  }
+}
+
+// @req R-EFF-2 R-CLI-8
+// tip.mass = 0 and no [tip] give byte-identical histories (an effect of zero magnitude is its
+// absence).
+TEST(FlexbRun, ZeroTipMassIsNoTipMass) {
+  const fs::path dir = test_dir("tipmass");
+  const std::map<std::string, std::string> keys{{"end", "0.03"}};
+  const fs::path plain = scene_copy(dir, "ch4-yuh-young-tc4.toml", keys);
+  const fs::path zero =
+      scene_copy(dir, "ch4-yuh-young-tc4.toml", keys, "[tip]\nmass = 0.0\n", "zero-tip.toml");
+  const auto a = run_flexb({"run", plain.string(), "--out", (dir / "a").string()});
+  const auto b = run_flexb({"run", zero.string(), "--out", (dir / "b").string()});
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const std::string ha = slurp(dir / "a" / "history.csv");
+  EXPECT_GT(ha.size(), 100U);
+  EXPECT_EQ(ha, slurp(dir / "b" / "history.csv"));
+  EXPECT_FALSE(contains(slurp(dir / "b" / "summary.json"), "tip-mass"));
+}
+
+// @req R-CLI-9 R-INT-6 R-CLI-2
+// A J_cr of 1e-300 asks every step to shrink by the factor limit 4 until it is below the floor:
+// status "step-collapse", exit 1, the history up to the last accepted state, both files final.
+TEST(FlexbRun, StepCollapseIsAStatus) {
+  const fs::path dir = test_dir("collapse");
+  const fs::path scene = scene_copy(dir, "ch4-yuh-young-tc1.toml", {{"jerk_critical", "1.0e-300"}});
+  const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "step collapse")) << r.err;
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  EXPECT_EQ(json_string(summary, "status"), "step-collapse");
+  EXPECT_TRUE(contains(summary, "below the floor")) << summary;
+  const Csv h = read_csv(dir / "out" / "history.csv");
+  ASSERT_EQ(h.rows.size(), 2U) << "t = 0 and the last accepted state";
+  EXPECT_EQ(h.rows.back()[h.col("t")], json_number(summary, "t_reached"));
+  EXPECT_TRUE(std::isnan(h.rows.back()[h.col("dt")]));
+  EXPECT_EQ(listing(dir / "out"), (std::vector<std::string>{"history.csv", "summary.json"}));
+  // The same through an explicit floor: the first step of 1e-6 s wants to grow ×4 (R-INT-2),
+  // then shrinks; a floor just below the initial step is crossed within a few steps.
+  const fs::path floor = scene_copy(dir, "ch4-yuh-young-tc1.toml",
+                                    {{"jerk_critical", "1.0e-300"}, {"dt_floor", "9.9e-7"}});
+  const auto f = run_flexb({"run", floor.string(), "--out", (dir / "floor").string()});
+  EXPECT_EQ(f.status, 1) << f.err;
+  const std::string fs_summary = slurp(dir / "floor" / "summary.json");
+  EXPECT_EQ(json_string(fs_summary, "status"), "step-collapse");
+  EXPECT_TRUE(contains(fs_summary, "floor 9.9e-07 s")) << fs_summary;
+}
+
+// @req R-CLI-9 R-INT-6
+// ρA = 1e-300 kg/m with EI = 1e12 N m² (both inside the reader's ranges) makes K Y / M overflow:
+// the first step is non-finite; status "nan", exit 1, the row at t = 0 kept.
+TEST(FlexbRun, NonFiniteStateIsAStatus) {
+  const fs::path dir = test_dir("nan");
+  const fs::path scene = dir / "overflow.toml";
+  std::ofstream(scene) << "[beam]\nrho_A = 1e-300\nEI = 1e12\nelements = 2\n"
+                          "[axial]\nprofile = \"polynomial\"\nL0 = 0.5\n"
+                          "[initial]\ntip_deflection = 0.01\n[time]\nend = 0.01\n";
+  const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(r.status, 1) << r.err;
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  EXPECT_EQ(json_string(summary, "status"), "nan");
+  EXPECT_TRUE(contains(summary, "non-finite")) << summary;
+  const Csv h = read_csv(dir / "out" / "history.csv");
+  ASSERT_EQ(h.rows.size(), 1U);
+  EXPECT_EQ(h.rows.front()[h.col("t")], 0.0);
+}
+
+// @req R-CLI-8 R-INT-6
+// App. F: L = 0.2 + t through U1 = 4.01 (t = 9 s); the growth of the tip deflection is physics:
+// status "completed", exit 0, growth = max |tip_y| / |tip_y(0)| reported. The thesis's Fig. 3 of
+// App. F shows the tip growing after the divergence; 2 is a floor far below the observed 4.7
+// (release build, 24 368 steps) and far above the 1.0 of a decaying response.
+TEST(FlexbRun, DivergenceGrowthIsPhysics) {
+  const fs::path dir = test_dir("divergence");
+  const fs::path scene =
+      scene_copy(dir, "ch4-divergence-appf.toml", {{"output_interval", "0.1"}});
+  const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  EXPECT_EQ(json_string(summary, "status"), "completed");
+  const double growth = json_number(summary, "growth");
+  EXPECT_GT(growth, 2.0) << summary;
+  const Csv h = read_csv(dir / "out" / "history.csv");
+  double max_tip = 0.0;
+  double t_at_max = 0.0;
+  for (const auto& row : h.rows) {
+    if (std::abs(row[h.col("tip_y")]) > max_tip) {
+      max_tip = std::abs(row[h.col("tip_y")]);
+      t_at_max = row[h.col("t")];
+    }
+  }
+  EXPECT_DOUBLE_EQ(growth, max_tip / 0.024);
+  EXPECT_GT(t_at_max, 9.0) << "the largest deflection comes after U1 is passed (t = 9 s)";
+}
+
+namespace {
+
+/// Starts flexb asynchronously with stdout/stderr to files in dir; returns its pid.
+pid_t spawn_flexb(const std::vector<std::string>& args, const fs::path& dir) {
+  std::vector<std::string> argv_s{FLEXB_EXE};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string out = (dir / "stdout").string();
+  const std::string err = (dir / "stderr").string();
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return spawned == 0 ? pid : -1;
+}
+
+/// Runs test case 1 with a constant step of 1e-7 s and a row every step (1.4e7 steps: long in
+/// every build), waits until its hidden temporary history has rows on disk (written while the run
+/// goes on: streamed), sends sig and returns the exit status.
+int interrupt_run(const fs::path& dir, const int sig, std::uintmax_t& streamed_bytes) {
+  const fs::path out = dir / "out";
+  const fs::path scene =
+      scene_copy(dir, "ch4-yuh-young-tc1.toml",
+                 {{"step", "\"constant\""}, {"dt", "1.0e-7"}, {"output_interval", "0.0"}});
+  const pid_t pid = spawn_flexb({"run", scene.string(), "--out", out.string()}, dir);
+  if (pid < 0) {
+    return -2;
+  }
+  const fs::path temporary = out / (".history.csv.tmp-" + std::to_string(pid));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  streamed_bytes = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(temporary, ec);
+    if (!ec && size > 1000) {  // more than the header: rows reach the file
+      streamed_bytes = size;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, sig);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+// @req R-CLI-9 R-OUT-1 R-OUT-2
+// SIGINT and SIGTERM during a run: the run stops at the next step with status "interrupted",
+// exit status 1, the history up to that instant and the summary committed, no hidden temporary
+// left. The history grows on disk while the run goes on (streamed, not kept in memory).
+TEST(FlexbRun, InterruptFinishesTheFiles) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig == SIGINT ? "SIGINT" : "SIGTERM");
+    const fs::path dir = test_dir(sig == SIGINT ? "sigint" : "sigterm");
+    std::uintmax_t streamed = 0;
+    const int status = interrupt_run(dir, sig, streamed);
+    EXPECT_EQ(status, 1) << slurp(dir / "stderr");
+    EXPECT_GT(streamed, 1000U) << "the temporary history grew while the run went on";
+    ASSERT_TRUE(fs::exists(dir / "out" / "summary.json")) << slurp(dir / "stderr");
+    const std::string summary = slurp(dir / "out" / "summary.json");
+    EXPECT_EQ(json_string(summary, "status"), "interrupted");
+    EXPECT_EQ(json_number(summary, "signal"), static_cast<double>(sig));
+    const double t_reached = json_number(summary, "t_reached");
+    EXPECT_LT(t_reached, 1.4) << "stopped before time.end";
+    const Csv h = read_csv(dir / "out" / "history.csv");
+    ASSERT_GE(h.rows.size(), 2U);
+    EXPECT_EQ(h.rows.back()[h.col("t")], t_reached) << "the history ends where the run stopped";
+    EXPECT_EQ(listing(dir / "out"), (std::vector<std::string>{"history.csv", "summary.json"}));
+  }
+}
+
+// @req R-CLI-2 R-CLI-8
+// Bad arguments and scenes flexb run cannot integrate: exit 2 with a message naming the cause.
+TEST(FlexbRun, BadInputExitsTwo) {
+  const fs::path dir = test_dir("bad");
+  const std::string tc1 = (kScenes / "ch4-yuh-young-tc1.toml").string();
+  const auto no_out = run_flexb({"run", tc1});
+  EXPECT_EQ(no_out.status, 2);
+  EXPECT_TRUE(contains(no_out.err, "--out")) << no_out.err;
+  const auto no_scene = run_flexb({"run", "--out", (dir / "x").string()});
+  EXPECT_EQ(no_scene.status, 2);
+  EXPECT_TRUE(contains(no_scene.err, "scene")) << no_scene.err;
+  const auto missing = run_flexb({"run", (dir / "none.toml").string(), "--out", dir.string()});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_TRUE(contains(missing.err, "none.toml")) << missing.err;
+  const auto pipe = run_flexb({"run", (kScenes / "example-pipe.toml").string(), "--out",
+                               (dir / "pipe").string()});
+  EXPECT_EQ(pipe.status, 2);
+  EXPECT_TRUE(contains(pipe.err, "pipe")) << pipe.err;
+  const fs::path no_time = dir / "no-time.toml";
+  std::ofstream(no_time) << "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n"
+                            "[axial]\nprofile = \"polynomial\"\nL0 = 1.0\n";
+  const auto t = run_flexb({"run", no_time.string(), "--out", (dir / "t").string()});
+  EXPECT_EQ(t.status, 2);
+  EXPECT_TRUE(contains(t.err, "no-time.toml")) << t.err;
+  EXPECT_TRUE(contains(t.err, "[time]")) << t.err;
+  const fs::path pinned = dir / "pinned.toml";
+  std::ofstream(pinned) << "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n"
+                           "[axial]\nprofile = \"polynomial\"\nL0 = 1.0\n"
+                           "[tip]\nsupport = \"pinned\"\n[time]\nend = 0.01\n";
+  const auto inv = run_flexb(
+      {"run", pinned.string(), "--out", (dir / "p").string(), "--invariants"});
+  EXPECT_EQ(inv.status, 2);
+  EXPECT_TRUE(contains(inv.err, "pinned.toml:9: tip.support")) << inv.err;
+  const fs::path deflected = dir / "deflected.toml";
+  std::ofstream(deflected) << slurp(pinned) << "[initial]\ntip_deflection = 0.01\n";
+  const auto d = run_flexb({"run", deflected.string(), "--out", (dir / "d").string()});
+  EXPECT_EQ(d.status, 2);
+  EXPECT_TRUE(contains(d.err, "initial.tip_deflection")) << d.err;
+  // The output directory is a file: an OutputError naming it, exit 2, nothing written.
+  const fs::path file = dir / "a-file";
+  std::ofstream(file) << "x";
+  const auto o = run_flexb({"run", tc1, "--out", file.string()});
+  EXPECT_EQ(o.status, 2);
+  EXPECT_TRUE(contains(o.err, "a-file")) << o.err;
+  // A pinned tip without --invariants runs; its energy (stated for a free tip) is null.
+  const auto ok = run_flexb({"run", pinned.string(), "--out", (dir / "ok").string()});
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(contains(slurp(dir / "ok" / "summary.json"), "\"energy_start\": null"));
+}
+
+// @req R-CLI-11
+// The [time] keys beyond SCENES.md: step = "error" with tolerance, method =
+// "generalized-alpha" with rho_inf, dt_floor; read, written back by the resolved TOML, refused
+// where they would be ignored.
+TEST(FlexbRun, TimeKeysOfTheIntegrator) {
+  namespace sc = flexb::scene;
+  const std::string base =
+      "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n[axial]\nprofile = \"polynomial\"\nL0 = "
+      "1.0\n[time]\nend = 1.0\n";
+  const sc::Scene d = sc::read_scene(base, "default.toml");
+  EXPECT_EQ(d.time->method, sc::Method::newmark);
+  EXPECT_EQ(d.time->step, sc::StepControl::adaptive);
+  EXPECT_EQ(d.time->dt_floor, 0.0);
+  const sc::Scene e = sc::read_scene(base +
+                                         "step = \"error\"\ntolerance = 1e-6\nmethod = "
+                                         "\"generalized-alpha\"\nrho_inf = 0.5\ndt_floor = 1e-9\n",
+                                     "error.toml");
+  EXPECT_EQ(e.time->step, sc::StepControl::error);
+  EXPECT_EQ(e.time->tolerance, 1e-6);
+  EXPECT_EQ(e.time->method, sc::Method::generalized_alpha);
+  EXPECT_EQ(e.time->rho_inf, 0.5);
+  EXPECT_EQ(e.time->dt_floor, 1e-9);
+  const sc::Scene back = sc::read_scene(sc::resolved_toml(e), "back.toml");
+  EXPECT_EQ(back.time->step, e.time->step);
+  EXPECT_EQ(back.time->tolerance, e.time->tolerance);
+  EXPECT_EQ(back.time->method, e.time->method);
+  EXPECT_EQ(back.time->rho_inf, e.time->rho_inf);
+  EXPECT_EQ(back.time->dt_floor, e.time->dt_floor);
+  EXPECT_STREQ(sc::to_string(sc::Method::generalized_alpha), "generalized-alpha");
+  EXPECT_STREQ(sc::to_string(sc::StepControl::error), "error");
+  const auto refused = [&](const std::string& extra, const std::string& key, const int line) {
+    try {
+      (void)sc::read_scene(base + extra, "bad.toml");
+      ADD_FAILURE() << extra << " accepted";
+    } catch (const sc::SceneError& err) {
+      EXPECT_EQ(err.key(), key) << err.what();
+      EXPECT_EQ(err.line(), line) << err.what();
+    }
+  };
+  refused("tolerance = 1e-6\n", "time.tolerance", 10);  // only with step = "error"
+  refused("rho_inf = 0.5\n", "time.rho_inf", 10);       // only with generalised-α
+  refused("step = \"constant\"\ndt_floor = 1e-9\n", "time.dt_floor", 11);
+  refused("method = \"runge-kutta\"\n", "time.method", 10);
+  refused("step = \"error\"\ntolerance = 0.0\n", "time.tolerance", 11);
+  refused("method = \"generalized-alpha\"\nrho_inf = 1.5\n", "time.rho_inf", 11);
+  refused("dt_floor = 1e-6\n", "time.dt_floor", 10);  // not below dt = 1e-6
+}
+
+// @req R-CLI-11 R-CLI-8
+// A run with the error-controlled step and generalised-α: the summary names both, and every
+// accepted step's estimate is within the tolerance (the control rejects the others).
+TEST(FlexbRun, ErrorControlledGeneralizedAlphaRun) {
+  const fs::path dir = test_dir("error-control");
+  const fs::path scene = scene_copy(dir, "ch4-yuh-young-tc2.toml",
+                                    {{"end", "0.05"},
+                                     {"step", "\"error\""},
+                                     {"tolerance", "1.0e-5"},
+                                     {"method", "\"generalized-alpha\""},
+                                     {"rho_inf", "0.6"}});
+  const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  EXPECT_EQ(json_string(summary, "method"), "generalized-alpha");
+  EXPECT_EQ(json_string(summary, "step_control"), "error");
+  EXPECT_EQ(json_number(summary, "tolerance"), 1e-5);
+  EXPECT_EQ(json_number(summary, "rho_inf"), 0.6);
+  EXPECT_LE(json_number(summary, "max_local_error"), 1e-5);
+  EXPECT_GT(json_number(summary, "error_estimate"), 0.0);
+  const Csv h = read_csv(dir / "out" / "history.csv");
+  for (const auto& row : h.rows) {
+    EXPECT_LE(row[h.col("error_estimate")], 1e-5) << "t = " << row[0];
+  }
+}
+
+namespace {
+bool has_matplotlib() {
+  const char* env = std::getenv("FLEXB_PYTHON");
+  const std::string python = env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
+  return std::system((python + " -c 'import matplotlib' 2>/dev/null").c_str()) == 0;
+}
+bool is_png(const fs::path& p) {
+  const std::string head = slurp(p).substr(0, 8);
+  return head == std::string("\x89PNG\r\n\x1a\n", 8);
+}
+}  // namespace
+
+// @req R-OUT-6 R-CLI-7
+// --plot draws history.png and energy.png beside the outputs (balances.png with --invariants);
+// --plot=FILE draws one figure into FILE. Each is a PNG (its signature).
+TEST(FlexbRun, PlotsArePngs) {
+  if (!has_matplotlib()) {
+    GTEST_SKIP() << "python3-matplotlib is not installed";
+  }
+  const fs::path dir = test_dir("plot");
+  const fs::path scene =
+      scene_copy(dir, "ch4-yuh-young-tc1.toml", {{"end", "0.02"}, {"output_interval", "1.0e-3"}});
+  const auto r = run_flexb(
+      {"run", scene.string(), "--out", (dir / "out").string(), "--plot", "--invariants"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* png : {"history.png", "energy.png", "balances.png"}) {
+    EXPECT_TRUE(is_png(dir / "out" / png)) << png << ": " << r.err;
+  }
+  const fs::path one = dir / "one.png";
+  const auto f =
+      run_flexb({"run", scene.string(), "--out", (dir / "out2").string(), "--plot=" + one.string()});
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_TRUE(is_png(one)) << f.err;
+  EXPECT_FALSE(fs::exists(dir / "out2" / "history.png"));
+}
+
+// @req R-CLI-10
+// --version names the commit the binary was built from: the text of `git describe --always
+// --dirty` at build time, which for an unchanged tree is the text now.
+TEST(FlexbRun, VersionNamesTheCommitBuilt) {
+  const fs::path dir = test_dir("version");
+  const std::string cmd = "git -C " + std::string(FLEXB_SOURCE_DIR) +
+                          " describe --always --dirty > " + (dir / "describe").string() +
+                          " 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0) {
+    GTEST_SKIP() << "not a git checkout (the version then says 'unknown commit')";
+  }
+  std::string described = slurp(dir / "describe");
+  while (!described.empty() && (described.back() == '\n' || described.back() == '\r')) {
+    described.pop_back();
+  }
+  const auto v = run_flexb({"--version"});
+  EXPECT_EQ(v.status, 0);
+  EXPECT_TRUE(contains(v.out, "(commit " + described + ")")) << v.out << " vs " << described;
+}
