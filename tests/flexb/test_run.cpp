@@ -15,15 +15,18 @@
 #include "flexb_runner.hpp"
 #include "flexb_test_support.hpp"
 #include "problem_definition/scene.hpp"
+#include "time_integration/time_integration.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -578,4 +581,111 @@ TEST(FlexbRun, VersionNamesTheCommitBuilt) {
   const auto v = run_flexb({"--version"});
   EXPECT_EQ(v.status, 0);
   EXPECT_TRUE(contains(v.out, "(commit " + described + ")")) << v.out << " vs " << described;
+}
+
+namespace {
+/// ÿ + ω² y = 0, ω = 2 rad/s (one DOF).
+class Oscillator final : public flexb::dyn::SecondOrderSystem {
+public:
+  [[nodiscard]] flexb::la::Index n_dofs() const override { return 1; }
+  void matrices(const double /*t*/, flexb::dyn::SystemMatrices& out) const override {
+    out.M = flexb::la::identity(1);
+    out.C = flexb::la::zeros(1, 1);
+    out.K = 4.0 * flexb::la::identity(1);
+    out.F = flexb::la::zeros(1);
+  }
+};
+}  // namespace
+
+// @req R-CLI-9
+// The integrator's stop request (the module-level side of the interruption): asked before every
+// step attempt; true before the 11th attempt stops with interrupted after exactly 10 constant
+// steps, at t = 10 Δt (exact in binary: Δt = 2^-10 s), the history delivered up to there.
+TEST(FlexbRun, StopRequestEndsTheIntegration) {
+  namespace integ = flexb::integ;
+  const Oscillator system;
+  integ::Options o;
+  o.control = integ::StepControl::constant;
+  o.dt = 1.0 / 1024.0;
+  o.t_end = 1.0;
+  int asked = 0;
+  o.stop_requested = [&asked] { return ++asked > 10; };
+  int rows = 0;
+  const integ::Summary s = integ::integrate(system, flexb::la::Vector::Ones(1),
+                                            flexb::la::zeros(1), o,
+                                            [&rows](const integ::Sample&) { ++rows; });
+  EXPECT_EQ(s.status, integ::Status::interrupted);
+  EXPECT_EQ(integ::to_string(s.status), "stopped: interrupted");
+  EXPECT_EQ(s.steps, 10);
+  EXPECT_EQ(s.t_reached, 10.0 / 1024.0);
+  EXPECT_EQ(rows, 11) << "t_0 and every step (output_interval 0)";
+  EXPECT_TRUE(contains(s.message, "after 10 steps")) << s.message;
+}
+
+namespace {
+/// Runs a long flexb run with standard error on a pseudo-terminal for up to `seconds`, then
+/// sends SIGINT; returns what it wrote to the terminal.
+std::string run_on_terminal(const fs::path& dir, const std::vector<std::string>& extra,
+                            const double seconds) {
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0) {
+    return "(no pty)";
+  }
+  const std::string slave = ::ptsname(master);  // NOLINT(concurrency-mt-unsafe): one thread
+  const fs::path scene =
+      scene_copy(dir, "ch4-yuh-young-tc1.toml",
+                 {{"step", "\"constant\""}, {"dt", "1.0e-7"}, {"output_interval", "1.0e-5"}});
+  std::vector<std::string> argv_s{FLEXB_EXE, "run", scene.string(), "--out",
+                                  (dir / "out").string()};
+  argv_s.insert(argv_s.end(), extra.begin(), extra.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, slave.c_str(), O_RDWR | O_NOCTTY, 0);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  std::string text;
+  if (spawned == 0) {
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::milliseconds(static_cast<int>(seconds * 1000));
+    while (std::chrono::steady_clock::now() < deadline && !contains(text, "steps = ")) {
+      pollfd p{master, POLLIN, 0};
+      if (::poll(&p, 1, 50) > 0 && (p.revents & POLLIN) != 0) {
+        std::array<char, 512> buffer{};
+        const ssize_t n = ::read(master, buffer.data(), buffer.size());
+        if (n <= 0) {
+          break;
+        }
+        text.append(buffer.data(), static_cast<std::size_t>(n));
+      }
+    }
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+  }
+  ::close(master);
+  return text;
+}
+}  // namespace
+
+// @req R-OUT-4 R-CLI-7
+// On a terminal a run longer than 1 s draws the progress line (simulated time, L, step, steps);
+// --quiet draws nothing (the other tests cover "not a terminal": their stderr is empty).
+TEST(FlexbRun, ProgressLineOnATerminal) {
+  const std::string shown = run_on_terminal(test_dir("progress"), {}, 60.0);
+  if (shown == "(no pty)") {
+    GTEST_SKIP() << "no pseudo-terminal available";
+  }
+  for (const char* part : {"t = ", " s  L = ", " m  dt = ", "steps = "}) {
+    EXPECT_TRUE(contains(shown, part)) << part << " missing from: " << shown;
+  }
+  // 1.5 s: past the 1 s after which a line would be drawn, with the 0.2 s redraw period.
+  const std::string quiet = run_on_terminal(test_dir("progress-quiet"), {"--quiet"}, 1.5);
+  EXPECT_FALSE(contains(quiet, "steps = ")) << quiet;
 }
