@@ -33,20 +33,20 @@ std::vector<Registration> register_all(CLI::App& app) {
 # which rewrites the generated header only when `git describe` gives a new text (see there).
 find_program(flexb_git_executable git)  # git is a Debian package of tools/setup
 set(flexb_commit_header ${CMAKE_CURRENT_BINARY_DIR}/generated/flexb_build_commit.hpp)
-add_custom_target(flexb_build_commit_header
+add_custom_target(flexb-commit-header-update
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${flexb_commit_header}
           -DGIT=${flexb_git_executable} -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
   BYPRODUCTS ${flexb_commit_header}
   COMMENT "flexb: the commit of the build (git describe)" VERBATIM)
 # What a target compiling command.cpp links for the header (flexb, tests/flexb).
-add_library(flexb_build_commit INTERFACE)
-target_include_directories(flexb_build_commit INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_dependencies(flexb_build_commit flexb_build_commit_header)
+add_library(flexb-commit-header INTERFACE)
+target_include_directories(flexb-commit-header INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(flexb-commit-header flexb-commit-header-update)
 
 add_executable(flexb main.cpp command.cpp ${flexb_commands} ${CMAKE_CURRENT_BINARY_DIR}/registry.cpp)
 target_include_directories(flexb PRIVATE ${PROJECT_SOURCE_DIR}/src)
 foreach(u IN LISTS flexb_main_uses)
   target_link_libraries(flexb PRIVATE flexb_${u})
 endforeach()
-target_link_libraries(flexb PRIVATE CLI11::CLI11 flexb_warnings flexb_build_commit)
+target_link_libraries(flexb PRIVATE CLI11::CLI11 flexb_warnings flexb-commit-header)
 target_compile_definitions(flexb PRIVATE FLEXB_VERSION="${PROJECT_VERSION}")

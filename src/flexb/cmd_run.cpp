@@ -21,16 +21,13 @@
 #include "verification_catalogue/beam_runs.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <csignal>
+#include <csignal>  // also POSIX sigaction (glibc's <signal.h>)
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <signal.h>  // sigaction (POSIX)
 
 namespace flexb::cli {
 
@@ -56,22 +53,23 @@ public:
     action.sa_handler = on_stop_signal;
     sigemptyset(&action.sa_mask);
     action.sa_flags = 0;
-    (void)sigaction(SIGINT, &action, &previous_[0]);
-    (void)sigaction(SIGTERM, &action, &previous_[1]);
+    (void)sigaction(SIGINT, &action, &previous_int_);
+    (void)sigaction(SIGTERM, &action, &previous_term_);
   }
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
   StopSignals(StopSignals&&) = delete;
   StopSignals& operator=(StopSignals&&) = delete;
   ~StopSignals() {
-    (void)sigaction(SIGINT, &previous_[0], nullptr);
-    (void)sigaction(SIGTERM, &previous_[1], nullptr);
+    (void)sigaction(SIGINT, &previous_int_, nullptr);
+    (void)sigaction(SIGTERM, &previous_term_, nullptr);
   }
   [[nodiscard]] static bool requested() noexcept { return g_stop_signal != 0; }
   [[nodiscard]] static int signal_number() noexcept { return g_stop_signal; }
 
 private:
-  std::array<struct sigaction, 2> previous_{};
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
 };
 
 // ---- the run ------------------------------------------------------------------------------

@@ -6,7 +6,6 @@
 #include "flexb_build_commit.hpp"  // generated at build time (version.cmake)
 
 #include <iostream>
-#include <utility>
 
 namespace flexb::cli {
 
@@ -31,14 +30,14 @@ void add_scene_argument(CLI::App& command, std::string& scene) {
 }
 
 Registration register_scene_json(CLI::App& app, const CommandText& text,
-                                 std::function<int(const SceneJsonOptions&)> run) {
+                                 const std::function<int(const SceneJsonOptions&)>& run) {
   return make_registration<SceneJsonOptions>(
       app, text.name, text.description, text.example,
       [&text](CLI::App& cmd, SceneJsonOptions& opts) {
         add_scene_argument(cmd, opts.scene);
         cmd.add_flag("--json", opts.json, text.json_help);
       },
-      std::move(run));
+      run);
 }
 
 int print_result(const std::string& text) {

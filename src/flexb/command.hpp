@@ -78,7 +78,7 @@ struct CommandText {
 /// Registers a scene-and-JSON command: the positional scene, --json, the example; the action
 /// is run(options).
 [[nodiscard]] Registration register_scene_json(CLI::App& app, const CommandText& text,
-                                               std::function<int(const SceneJsonOptions&)> run);
+                                               const std::function<int(const SceneJsonOptions&)>& run);
 
 /// Prints text and a newline on standard output; returns kSuccess (the end of every printing
 /// action).

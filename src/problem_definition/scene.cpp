@@ -700,10 +700,10 @@ private:
       }
     };
     only_with("rho_inf", tm.method == Method::generalized_alpha,
-              "time.method = \"generalized-alpha\"");
-    only_with("tolerance", tm.step == StepControl::error, "time.step = \"error\"");
+              R"(time.method = "generalized-alpha")");
+    only_with("tolerance", tm.step == StepControl::error, R"(time.step = "error")");
     only_with("dt_floor", tm.step != StepControl::constant,
-              "time.step is \"adaptive\" or \"error\" (a constant step has no floor)");
+              R"(time.step is "adaptive" or "error" (a constant step has no floor))");
     tm.rho_inf = number_in(t, "time", "rho_inf", {0.0, 1.0, false, false, ""}, Time{}.rho_inf);
     tm.tolerance = number_in(t, "time", "tolerance", positive(1.0, "(relative)"), Time{}.tolerance);
     tm.dt_floor = number_in(t, "time", "dt_floor",

@@ -1,7 +1,7 @@
 # Tests of the flexb command: the real binary as a subprocess (gcov records its coverage too,
 # same build tree), and the shared analysis options (src/flexb/command.cpp) in-process.
 flexb_test(NAME test_flexb SOURCES test_flexb.cpp ${PROJECT_SOURCE_DIR}/src/flexb/command.cpp
-           USES output problem_definition EXTERNAL CLI11::CLI11 flexb_build_commit)
+           USES output problem_definition EXTERNAL CLI11::CLI11 flexb-commit-header)
 target_compile_definitions(test_flexb PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>"
                            FLEXB_VERSION="${PROJECT_VERSION}")
 add_dependencies(test_flexb flexb)

@@ -203,11 +203,12 @@ TEST(FlexbRun, WritesTheStreamedHistoryAndTheSummary) {
 // @req R-CLI-8 R-CLI-7
 // --invariants adds both sides of (4.7), (4.6) and (2.42); the consistent root reaction equals
 // dP/dt at every row (the FE identity of Sec. 4.1.3 that the invariants module states; it holds
-// without physical damping, which the reaction leaves out: the undamped App. F scene).
+// without physical damping, which the reaction leaves out: the undamped similarity scene, 0.02 s
+// from its start at L = 1 m).
 TEST(FlexbRun, InvariantsAddTheBalances) {
   const fs::path dir = test_dir("invariants");
-  const fs::path scene = scene_copy(dir, "ch4-divergence-appf.toml",
-                                    {{"end", "0.02"}, {"output_interval", "5.0e-3"}});
+  const fs::path scene = scene_copy(dir, "ch4-similarity-n4.toml",
+                                    {{"end", "0.0885563"}, {"output_interval", "5.0e-3"}});
   const auto r =
       run_flexb({"run", scene.string(), "--out", (dir / "out").string(), "--invariants", "-q"});
   ASSERT_EQ(r.status, 0) << r.err;
@@ -295,13 +296,15 @@ TEST(FlexbRun, NonFiniteStateIsAStatus) {
 
 // @req R-CLI-8 R-INT-6
 // App. F: L = 0.2 + t through U1 = 4.01 (t = 9 s); the growth of the tip deflection is physics:
-// status "completed", exit 0, growth = max |tip_y| / |tip_y(0)| reported. The thesis's Fig. 3 of
-// App. F shows the tip growing after the divergence; 2 is a floor far below the observed 4.7
-// (release build, 24 368 steps) and far above the 1.0 of a decaying response.
+// status "completed", exit 0, growth = max |tip_y| / |tip_y(t_0)| reported. Started at
+// t = 2 s (L = 2.2 m, U = 0.95) from the scene's 0.024 m tip-load shape at rest: this skips the
+// stiff short-beam start (24 368 of the full run's steps are spent there) and keeps the test to
+// about 10³ steps. Observed: growth 2.82 with the maximum at t = 14 s; the full run from t = 0
+// grows 4.7-fold. 2 is a floor well above the 1.0 of a response that does not grow.
 TEST(FlexbRun, DivergenceGrowthIsPhysics) {
   const fs::path dir = test_dir("divergence");
-  const fs::path scene =
-      scene_copy(dir, "ch4-divergence-appf.toml", {{"output_interval", "0.1"}});
+  const fs::path scene = scene_copy(dir, "ch4-divergence-appf.toml",
+                                    {{"start", "2.0"}, {"output_interval", "0.1"}});
   const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string()});
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string summary = slurp(dir / "out" / "summary.json");
@@ -318,6 +321,7 @@ TEST(FlexbRun, DivergenceGrowthIsPhysics) {
     }
   }
   EXPECT_DOUBLE_EQ(growth, max_tip / 0.024);
+  EXPECT_EQ(h.rows.front()[h.col("t")], 2.0);
   EXPECT_GT(t_at_max, 9.0) << "the largest deflection comes after U1 is passed (t = 9 s)";
 }
 
