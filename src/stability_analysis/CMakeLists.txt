@@ -1,2 +1,3 @@
-flexb_module(NAME stability_analysis SOURCES stability_analysis.cpp
-             USES order_reduction linear_algebra linear_solvers dynamic_equations contracts)
+flexb_module(NAME stability_analysis SOURCES stability_analysis.cpp families.cpp
+             USES order_reduction dynamic_equations data_base element_matrices linear_solvers
+                  linear_algebra contracts)
