@@ -2,3 +2,6 @@
 add_executable(bench_element bench_element.cpp)
 target_link_libraries(bench_element PRIVATE flexb_dynamic_equations flexb_data_base
                       flexb_element_matrices benchmark::benchmark_main flexb_warnings)
+add_executable(bench_stability bench_stability.cpp)
+target_link_libraries(bench_stability PRIVATE flexb_stability_analysis flexb_dynamic_equations
+                      flexb_data_base benchmark::benchmark_main flexb_warnings)
