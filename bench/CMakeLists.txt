@@ -6,3 +6,7 @@ target_link_libraries(bench_element PRIVATE flexb_dynamic_equations flexb_data_b
 add_executable(bench_integration bench_integration.cpp)
 target_link_libraries(bench_integration PRIVATE flexb_verification_catalogue flexb_time_integration
                       flexb_invariants benchmark::benchmark_main flexb_warnings)
+
+add_executable(bench_stability bench_stability.cpp)
+target_link_libraries(bench_stability PRIVATE flexb_stability_analysis flexb_dynamic_equations
+                      flexb_data_base benchmark::benchmark_main flexb_warnings)
