@@ -66,11 +66,15 @@ def loci(header, rows, fig):
     U = column(header, rows, header[0])
     ax_re = fig.add_subplot(2, 1, 1)
     ax_im = fig.add_subplot(2, 1, 2, sharex=ax_re)
+    labelled = len(header) - 1 <= 24  # a legend for up to 12 eigenvalues (Figs. 5.1-5.3: 6)
     for j in range(1, len(header) - 1, 2):
         re = [float(r[j]) for r in rows]
         im = [float(r[j + 1]) for r in rows]
-        ax_re.plot(U, re, ".", markersize=2)
+        name = header[j].replace("re_", "lambda ") if labelled else None
+        ax_re.plot(U, re, ".", markersize=2, label=name)
         ax_im.plot(U, im, ".", markersize=2)
+    if labelled:
+        ax_re.legend(loc="best", fontsize="small", markerscale=4)
     ax_re.axhline(0.0, color="black", linewidth=0.8)
     ax_re.set_ylabel("Re(eigenvalue)")
     ax_re.set_title("Eigenvalue loci")

@@ -1,7 +1,8 @@
 # The flexb command (main program). Every src/flexb/cmd_<name>.cpp is a subcommand: it defines
 # flexb::cli::register_<name>(CLI::App&) and is found here; see README.md in this folder.
 # The modules the main program uses (module-guide/MG.md): add yours to this list.
-set(flexb_main_uses problem_definition output verification_catalogue dynamic_equations data_base
+set(flexb_main_uses problem_definition output verification_catalogue stability_analysis
+                    dynamic_equations data_base
                     linear_algebra contracts)
 
 file(GLOB flexb_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)

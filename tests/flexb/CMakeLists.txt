@@ -5,3 +5,8 @@ flexb_test(NAME test_flexb SOURCES test_flexb.cpp ${PROJECT_SOURCE_DIR}/src/flex
 target_compile_definitions(test_flexb PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>"
                            FLEXB_VERSION="${PROJECT_VERSION}" FLEXB_COMMIT="test")
 add_dependencies(test_flexb flexb)
+
+# flexb stability: the real binary on shipped Chapter 5 scenes (few elements: seconds).
+flexb_test(NAME test_stability SOURCES test_stability.cpp USES contracts)
+target_compile_definitions(test_stability PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>")
+add_dependencies(test_stability flexb)

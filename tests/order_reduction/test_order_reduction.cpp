@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <utility>
 #include <vector>
 
 namespace la = flexb::la;
@@ -62,18 +63,20 @@ TEST(OrderReduction, EigenvaluesAreRootsOfTheQuadraticEigenproblem) {
   la::Matrix K(2, 2);  // non-symmetric (circulatory) stiffness
   K << 6.0, -1.5, 0.7, 3.0;
   la::Matrix d;
-  ASSERT_EQ(red::state_matrix(flexb::dyn::SystemMatrices{M, C, K, la::zeros(2)}, d),
-            la::Status::success);
+  // The matrices move into the system (a copy here trips GCC 12's false -Wmaybe-uninitialized
+  // inside Eigen's DenseStorage at -O1) and are read back from it below.
+  const flexb::dyn::SystemMatrices system{std::move(M), std::move(C), std::move(K), la::zeros(2)};
+  ASSERT_EQ(red::state_matrix(system, d), la::Status::success);
   const std::vector<la::Complex> lambdas = eigenvalues_of(d);
   ASSERT_EQ(lambdas.size(), 4U);
   for (const la::Complex& lambda : lambdas) {
-    const la::ComplexMatrix q = lambda * lambda * M.cast<la::Complex>() +
-                                lambda * C.cast<la::Complex>() + K.cast<la::Complex>();
+    const la::ComplexMatrix q = lambda * lambda * system.M.cast<la::Complex>() +
+                                lambda * system.C.cast<la::Complex>() + system.K.cast<la::Complex>();
     const la::Complex det = q(0, 0) * q(1, 1) - q(0, 1) * q(1, 0);
     // |det| relative to the size of its terms |λ|⁴ det M (round-off of the eigen-solve).
     EXPECT_LE(std::abs(det), kSolverRoundOff * std::pow(std::abs(lambda), 4) * 2.0);
   }
-  const red::FirstOrderForm f = red::first_order_form(M, C, K);
+  const red::FirstOrderForm f = red::first_order_form(system.M, system.C, system.K);
   EXPECT_LE(la::max_abs(f.A * d + f.B), kSolverRoundOff);  // −A⁻¹B = D  (5.4)
 }
 

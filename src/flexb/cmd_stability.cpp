@@ -1,0 +1,278 @@
+// flexb stability SCENE [--json] [--loci FILE] [--plot[=FILE]] [--modes N] [--step dU]:
+// critical values of the frozen system along a sweep of the non-dimensional velocity U
+// (thesis Ch. 5; issue 4; SCENES.md).
+//
+// The scene decides the family (stability_analysis/families.hpp):
+//   beam, polynomial profile   option (a) of App. F: L = stability.frozen_L fixed,
+//                              L̇ = ±U√(EI/ρA)/L (the sign: stability.direction), L̈ = axial.a;
+//   beam, parabolic profile    L = η√t frozen at frozen_L: L̇ = U√(EI/ρA)/L, L̈ = −L̇²/L (Sec. 5.5);
+//   pipe                       U = vL√(M/EI), β = M/(M+m) (Sec. 5.6). U is non-dimensional, so
+//                              the pipe's length, EI and mass per length are set to 1.
+// The sweep runs from U = 0 to stability.U_max; every critical value is root-found by the
+// stability module; the static (Euler) values — where K_eq is singular — are listed beside them.
+#include "contracts/contracts.hpp"
+#include "data_base/data_base.hpp"
+#include "dynamic_equations/beam_system.hpp"
+#include "flexb/command.hpp"
+#include "linear_algebra/linear_algebra.hpp"
+#include "output/output.hpp"
+#include "problem_definition/model.hpp"
+#include "problem_definition/scene.hpp"
+#include "stability_analysis/families.hpp"
+#include "stability_analysis/stability_analysis.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flexb::cli {
+
+namespace {
+
+struct StabilityOptions {
+  std::string scene;
+  bool json = false;
+  std::string loci;
+  int modes = -1;       // −1: the default (3 for beams, as Figs. 5.1–5.3; 2 for pipes)
+  double step = 0.25;   // largest sweep step |ΔU|; halved where matching is ambiguous
+  AnalysisOptions analysis;
+};
+
+/// The samples of det K_eq for the static (Euler) values: a sign change is bracketed when the
+/// sample spacing is below the spacing of neighbouring roots (about 2π per pair, Table 5.10).
+constexpr int kStaticSamplesPerUnitU = 20;
+constexpr double kTolerance = 1e-12;  // relative, of each root-found value (≤ 1e-8 required)
+
+struct Study {
+  stab::FrozenFamily family;
+  stab::SweepOptions sweep;
+  std::string family_name;
+  int elements = 0;
+};
+
+Study study_of(const scene::Scene& s, const StabilityOptions& o) {
+  if (!s.stability) {
+    throw s.error("stability", "no [stability] table",
+                  "a [stability] table with U_max (the end of the sweep of U)");
+  }
+  Study st;
+  st.sweep.U_begin = 0.0;
+  st.sweep.U_end = s.stability->U_max;
+  st.sweep.step = o.step;
+  st.sweep.tolerance = kTolerance;
+  if (s.is_pipe()) {
+    stab::PipeSpec spec;
+    switch (s.pipe->supports) {
+      case scene::PipeSupports::pinned_pinned: spec.supports = stab::PipeSupports::pinned_pinned; break;
+      case scene::PipeSupports::clamped_clamped: spec.supports = stab::PipeSupports::clamped_clamped; break;
+      case scene::PipeSupports::clamped_free: spec.supports = stab::PipeSupports::clamped_free; break;
+    }
+    spec.beta = s.pipe->beta;
+    spec.n_elements = s.pipe->elements;
+    st.family = stab::pipe_family(spec);
+    st.sweep.labelling = stab::pipe_labelling(spec.supports);
+    st.sweep.modes = o.modes >= 0 ? o.modes : 2;
+    st.family_name = "pipe";
+    st.elements = s.pipe->elements;
+    return st;
+  }
+  const dyn::BeamSystem system{db::Model(scene::model_spec(s))};
+  const double rho_A = s.beam->rho_A;
+  const double EI = s.beam->EI;
+  const double L = s.stability->frozen_L;
+  if (s.axial->profile == scene::Profile::parabolic) {
+    st.family = stab::parabolic_family(system, L, rho_A, EI);
+    st.family_name = "parabolic";
+  } else if (s.axial->profile == scene::Profile::polynomial) {
+    const stab::Direction d = s.stability->direction == scene::Direction::extrusion
+                                  ? stab::Direction::extrusion
+                                  : stab::Direction::retraction;
+    st.family = stab::fixed_length_family(system, L, d, s.axial->a, rho_A, EI);
+    st.family_name = "fixed-length";
+  } else {
+    throw s.error("axial.profile", scene::to_string(s.axial->profile),
+                  "\"polynomial\" (option (a): L fixed, the sweep replaces axial.v) or "
+                  "\"parabolic\" (the sweep replaces axial.eta) for flexb stability");
+  }
+  st.sweep.labelling = stab::Labelling::eigenvalue;
+  st.sweep.modes = o.modes >= 0 ? o.modes : 3;
+  st.elements = s.beam->elements;
+  return st;
+}
+
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+/// Writes the loci of the labels 1..max_labels (all when max_labels is 0 or larger than 2n).
+void write_loci(const stab::Loci& loci, const std::filesystem::path& path, la::Index max_labels) {
+  std::vector<std::string> header{"U"};
+  la::Index n = loci.lambda.empty() ? 0 : loci.lambda.front().size();
+  if (max_labels > 0 && max_labels < n) {
+    n = max_labels;
+  }
+  for (la::Index j = 1; j <= n; ++j) {
+    header.push_back("re_" + std::to_string(j));
+    header.push_back("im_" + std::to_string(j));
+  }
+  out::AtomicFile file(path);
+  out::CsvWriter csv(file.stream(), header);
+  std::vector<out::CsvCell> row(header.size(), out::CsvCell(0.0));
+  for (std::size_t k = 0; k < loci.U.size(); ++k) {
+    row[0] = loci.U[k];
+    for (la::Index j = 0; j < n; ++j) {
+      const auto c = static_cast<std::size_t>(2 * j + 1);
+      row[c] = loci.lambda[k](j).real();
+      row[c + 1] = loci.lambda[k](j).imag();
+    }
+    csv.row(row);
+  }
+  file.commit();
+}
+
+/// The plot's file: --plot=FILE, else beside the loci file (its name with .png).
+std::filesystem::path plot_path(const StabilityOptions& o) {
+  if (!o.analysis.plot_file().empty()) {
+    return o.analysis.plot_file();
+  }
+  if (o.loci.empty()) {
+    throw InvalidArgument("flexb stability", "--plot", "given without a file name",
+                          "--loci FILE as well (the plot goes beside it, FILE with .png), or "
+                          "--plot=FILE.png");
+  }
+  std::filesystem::path p(o.loci);
+  return p.replace_extension(".png");
+}
+
+out::Json event_json(const stab::CriticalValue& e) {
+  out::Json j;
+  j.set("label", e.label).set("U", e.U).set("type", stab::to_string(e.type));
+  j.set("eigenvalue", out::Json::numbers(std::array<double, 2>{e.eigenvalue.real(),
+                                                                e.eigenvalue.imag()}));
+  j.set("before", stab::to_string(e.before)).set("after", stab::to_string(e.after));
+  return j;
+}
+
+void print_text(const scene::Scene& s, const Study& st, const stab::StabilityResult& r,
+                const std::vector<double>& statics) {
+  std::cout << "Critical values of " << s.file << " (" << st.family_name << " family, "
+            << st.elements << " elements, U from 0 to " << out::format_double(st.sweep.U_end)
+            << ", " << (st.sweep.modes == 0 ? std::string("every mode")
+                                            : std::to_string(st.sweep.modes) + " modes")
+            << " tracked):\n";
+  std::cout << "label           U           type         before -> after\n";
+  for (const stab::CriticalValue& e : r.critical) {
+    std::array<char, 160> line{};
+    (void)std::snprintf(line.data(), line.size(), "%-8s %14.10g  %-12s %s -> %s\n",
+                        e.label.c_str(), e.U, stab::to_string(e.type), stab::to_string(e.before),
+                        stab::to_string(e.after));
+    std::cout << line.data();
+  }
+  std::cout << "static (Euler) values, K_eq singular:";
+  for (const double U : statics) {
+    std::cout << ' ' << out::format_double(U);
+  }
+  std::cout << (statics.empty() ? " none\n" : "\n");
+}
+
+int run_stability(const StabilityOptions& o) {
+  const scene::Scene s = scene::read_scene_file(o.scene);
+  const Study st = study_of(s, o);
+  const std::filesystem::path png = o.analysis.plot() ? plot_path(o) : std::filesystem::path();
+  const double cpu0 = cpu_seconds();
+  const stab::StabilityResult r = stab::analyse(st.family, st.sweep);
+  const int samples = std::max(1, static_cast<int>(st.sweep.U_end * kStaticSamplesPerUnitU));
+  const std::vector<double> statics =
+      r.status == la::Status::success
+          ? stab::static_critical_values(st.family, 0.0, st.sweep.U_end, samples, kTolerance)
+          : std::vector<double>{};
+  const double cpu = cpu_seconds() - cpu0;
+
+  if (!o.loci.empty()) {
+    write_loci(r.loci, o.loci, 0);
+  }
+  if (!png.empty()) {
+    // The plot shows the tracked modes' eigenvalues (labels 1 … 2·modes), as Figs. 5.1–5.3 do:
+    // the higher ones would set the scale of Im λ and hide them. Their data go to a scratch file
+    // beside the plot, removed after drawing.
+    std::filesystem::path scratch = png;
+    scratch.replace_extension(".plot-data.csv");
+    write_loci(r.loci, scratch, 2 * static_cast<la::Index>(st.sweep.modes));
+    const out::PlotResult p = out::plot(out::PlotKind::loci, scratch, png);
+    std::error_code ignored;
+    std::filesystem::remove(scratch, ignored);
+    if (!p.ok) {
+      std::cerr << "flexb stability: no plot written (" << p.message << ")\n";
+    }
+  }
+
+  const bool ok = r.status == la::Status::success;
+  if (o.json) {
+    out::Json j;
+    j.set("scene", s.file).set("title", s.title);
+    j.set("status", ok ? std::string("completed") : r.message);
+    j.set("family", st.family_name).set("elements", st.elements);
+    j.set("effects", out::Json::strings(s.effects.names()));
+    out::Json sweep;
+    sweep.set("U_min", st.sweep.U_begin).set("U_max", st.sweep.U_end);
+    if (!s.is_pipe()) {
+      sweep.set("frozen_L", s.stability->frozen_L);
+      sweep.set("direction", s.stability->direction == scene::Direction::extrusion
+                                 ? "extrusion"
+                                 : "retraction");
+    }
+    sweep.set("modes_tracked", st.sweep.modes).set("max_step", st.sweep.step);
+    sweep.set("tolerance", st.sweep.tolerance).set("samples", r.loci.U.size());
+    j.set("sweep", std::move(sweep));
+    out::Json critical{out::Json::Array{}};
+    for (const stab::CriticalValue& e : r.critical) {
+      critical.push(event_json(e));
+    }
+    j.set("critical", std::move(critical));
+    j.set("static_critical", out::Json::numbers(statics));
+    j.set("cpu_seconds", cpu);
+    std::cout << j.dump() << "\n";
+  } else if (ok) {
+    print_text(s, st, r, statics);
+  }
+  if (!ok) {
+    std::cerr << "flexb stability: the sweep stopped: " << r.message << "\n";
+    return kAnalysisSaysNo;
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+Registration register_stability(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "stability",
+      "Critical values of the frozen system along a sweep of the non-dimensional velocity U "
+      "(divergence, coalescence, Hopf; Ch. 5)");
+  auto opts = std::make_shared<StabilityOptions>();
+  cmd->add_option("scene", opts->scene, "The scene file (TOML) with a [stability] table")
+      ->required();
+  cmd->add_flag("--json", opts->json,
+                "Print one JSON object: \"critical\" (label, U, type, eigenvalue, phase portrait "
+                "before and after) in ascending U, \"static_critical\", the sweep's settings");
+  cmd->add_option("--loci", opts->loci,
+                  "Write the tracked eigenvalue loci as CSV: U, then re_j, im_j for each "
+                  "eigenvalue label j");
+  cmd->add_option("--modes", opts->modes,
+                  "Number of lowest modes whose branches are followed for coalescence and Hopf "
+                  "events (0: every mode; default 3 for a beam as Figs. 5.1-5.3, 2 for a pipe)")
+      ->check(CLI::Range(0, 1000));
+  cmd->add_option("--step", opts->step,
+                  "Largest sweep step in U (halved where eigenvalue matching is ambiguous)")
+      ->check(CLI::Range(1e-6, 10.0));
+  opts->analysis.add_to(*cmd);
+  set_example(*cmd, "flexb stability scenes/ch5-table5.1-n10.toml --json --loci loci.csv "
+                    "--plot");
+  return {cmd, [opts] { return run_stability(*opts); }};
+}
+
+}  // namespace flexb::cli
