@@ -19,6 +19,7 @@ namespace {
 struct VerifyOptions {
   bool json = false;
   std::string report;
+  int chapter = 0;  // 0: every chapter
 };
 
 struct Counts {
@@ -201,7 +202,8 @@ void write_report(const std::vector<verify::Check>& checks, const std::filesyste
 }
 
 int run_verify(const VerifyOptions& o) {
-  const std::vector<verify::Check> checks = verify::all_checks();
+  const std::vector<verify::Check> checks =
+      o.chapter == 0 ? verify::all_checks() : verify::checks_of_chapter(o.chapter);
   if (o.json) {
     std::cout << to_json(checks).dump() << "\n";
   } else {
@@ -227,6 +229,10 @@ Registration register_verify(CLI::App& app) {
   cmd->add_flag("--json", opts->json, "Print the checks as one JSON object");
   cmd->add_option("--report", opts->report,
                   "Write a Markdown verification report with its plot into this directory");
+  cmd->add_option("--chapter", opts->chapter,
+                  "Only the checks of this chapter of the thesis: 3 (element, frequencies), 4 "
+                  "(time integration runs, App. C), 5 (stability tables, App. F, G)")
+      ->check(CLI::IsMember({3, 4, 5}));
   set_example(*cmd, "flexb verify --report out/verification");
   return {cmd, [opts] { return run_verify(*opts); }};
 }

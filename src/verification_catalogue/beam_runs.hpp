@@ -128,8 +128,7 @@ struct RunResult {
 
 /// The Chapter 4 checks that need whole damped runs: App. C Table 1 (steps and Δt_min of eight
 /// runs) and Table 4.3 (the perturbation's late-amplitude reduction, a documented
-/// disagreement). Not part of all_checks() (which the coverage build evaluates in its tests);
-/// `flexb verify` lists them after all_checks().
+/// disagreement). Part of checks_of_chapter(4) and so of all_checks(), after chapter4_checks().
 [[nodiscard]] std::vector<Check> chapter4_long_checks();
 
 }  // namespace flexb::verify

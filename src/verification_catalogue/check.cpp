@@ -1,6 +1,7 @@
 #include "verification_catalogue/check.hpp"
 
 #include "contracts/contracts.hpp"
+#include "verification_catalogue/beam_runs.hpp"
 
 #include <cmath>
 #include <utility>
@@ -44,9 +45,25 @@ const char* to_string(const Verdict verdict) {
   return "?";
 }
 
+std::vector<Check> checks_of_chapter(const int chapter) {
+  require(chapter >= 3 && chapter <= 5, "verify::checks_of_chapter", "chapter", chapter,
+          "3, 4 or 5 (the chapters with published values)");
+  if (chapter == 3) {
+    return chapter3_checks();
+  }
+  if (chapter == 5) {
+    return chapter5_checks();
+  }
+  std::vector<Check> four = chapter4_checks();
+  std::vector<Check> long_runs = chapter4_long_checks();
+  four.insert(four.end(), long_runs.begin(), long_runs.end());
+  return four;
+}
+
 std::vector<Check> all_checks() {
-  std::vector<Check> all = chapter3_checks();
-  for (auto&& part : {chapter4_checks(), chapter5_checks()}) {
+  std::vector<Check> all;
+  for (const int chapter : {3, 4, 5}) {
+    std::vector<Check> part = checks_of_chapter(chapter);
     all.insert(all.end(), part.begin(), part.end());
   }
   return all;

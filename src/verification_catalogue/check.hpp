@@ -51,7 +51,12 @@ struct Check {
 [[nodiscard]] std::vector<Check> chapter4_checks();  ///< time integration runs (Ch. 4, App. C)
 [[nodiscard]] std::vector<Check> chapter5_checks();  ///< stability tables (Ch. 5, App. F, G)
 
-/// All chapters in order.
+/// All chapters in order: chapter 3, chapter 4 (with its long runs, chapter4_long_checks()),
+/// chapter 5.
 [[nodiscard]] std::vector<Check> all_checks();
+
+/// The checks of one chapter (3, 4 with its long runs, or 5). Pre: chapter in {3, 4, 5}
+/// (InvalidArgument).
+[[nodiscard]] std::vector<Check> checks_of_chapter(int chapter);
 
 }  // namespace flexb::verify

@@ -77,26 +77,34 @@ TEST(FlexbCommand, SceneCheckPrintsTheResolvedScene) {
 }
 
 // @req R-CLI-4
-// verify prints one line per check and a summary; exit status 0 when none fails.
+// verify prints one line per check and a summary; exit status 0 when none fails. The text form
+// on chapter 3 alone (--chapter: a second); the whole catalogue is run once, below.
 TEST(FlexbCommand, VerifyPrintsEveryCheck) {
-  const auto r = run_flexb({"verify"});
+  const auto r = run_flexb({"verify", "--chapter", "3"});
   EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
   EXPECT_TRUE(contains(r.out, "case  ")) << r.out;
   EXPECT_TRUE(contains(r.out, " checks: ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "C3")) << r.out;
+  EXPECT_FALSE(contains(r.out, "T5.1/")) << "--chapter 3 lists no chapter 5 check";
   EXPECT_EQ(r.status == 0, contains(r.out, " 0 fail")) << "exit 1 exactly when a check fails";
-  const auto j = run_flexb({"verify", "--json"});
-  EXPECT_EQ(j.status, r.status);
-  EXPECT_TRUE(contains(j.out, "\"summary\"")) << j.out;
-  EXPECT_TRUE(contains(j.out, "\"version\": \"flexb 0.1.0")) << j.out;
+  EXPECT_EQ(run_flexb({"verify", "--chapter", "6"}).status, 2) << "no published values in Ch. 6";
 }
 
-// @req R-CLI-5
-// verify --report DIR writes the auditors' Markdown report (and the plot's data) atomically.
+// @req R-CLI-4 R-CLI-5
+// verify --json --report DIR: the whole catalogue once — every chapter's checks in the JSON
+// with the summary and version, and the auditors' Markdown report (and the plot's data) written
+// atomically; exit status 0 exactly when no check fails.
 TEST(FlexbCommand, VerifyWritesTheReport) {
   const fs::path dir = fs::path(FLEXB_BINARY_DIR) / "verify-report-test";
   fs::remove_all(dir);
-  const auto r = run_flexb({"verify", "--report", dir.string()});
+  const auto r = run_flexb({"verify", "--json", "--report", dir.string()});
   EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
+  EXPECT_TRUE(contains(r.out, "\"summary\"")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\"version\": \"flexb 0.1.0")) << r.out;
+  for (const char* id : {"\"C3", "\"TableC1/", "\"T5.1/n10/U1\"", "\"T5.14/n10\""}) {
+    EXPECT_TRUE(contains(r.out, id)) << "no check " << id << " in the JSON";
+  }
+  EXPECT_EQ(r.status == 0, contains(r.out, "\"fail\": 0")) << r.out.substr(r.out.size() - 400);
   const std::string md = flexb::testing::slurp(dir / "report.md");
   EXPECT_TRUE(contains(md, "# flexb verification report")) << md;
   EXPECT_TRUE(contains(md, "- Build: flexb 0.1.0"));
