@@ -158,9 +158,9 @@ FrozenFamily pipe_family(const PipeSpec& spec) {
     for (int e = 0; e < n; ++e) {
       fluid_kin.d = spec.length - e * l;  // (5.22); enters k2 only, which is not formed
       const elem::ElementMatrices fluid = elem::element_matrices(fluid_kin, {M, 0.0}, {});
-      const std::array<la::Index, 4> dofs{
-          free[static_cast<std::size_t>(2 * e)], free[static_cast<std::size_t>(2 * e + 1)],
-          free[static_cast<std::size_t>(2 * e + 2)], free[static_cast<std::size_t>(2 * e + 3)]};
+      const auto first = 2 * static_cast<std::size_t>(e);  // the element's first nodal DOF
+      const std::array<la::Index, 4> dofs{free[first], free[first + 1], free[first + 2],
+                                          free[first + 3]};
       la::scatter_add(out.M, pipe.m + fluid.m, dofs);
       la::scatter_add(out.C, pipe.c_eq + fluid.c_eq, dofs);  // C2 − C2ᵀ (5.23)
       la::scatter_add(out.K, pipe.k_eq + fluid.k_eq, dofs);  // K − K_f (5.24)

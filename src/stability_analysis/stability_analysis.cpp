@@ -639,20 +639,32 @@ private:
     return ok;
   }
 
+  enum class Axis { real, imaginary };
+
+  /// The coalescence indicator at U of the cluster of two eigenvalues nearest the point of the
+  /// axis below the interpolated centre of branches j and k between a and b (the real axis for
+  /// a real coalescence, the imaginary one for a collision on it). A failed eigen-solve sets
+  /// ok = false and returns 0.
+  double cluster_indicator(const Point& a, const Point& b, const la::Index j, const la::Index k,
+                           const double U, const Axis axis, bool& ok) {
+    la::ComplexVector raw;
+    double noise = 0.0;
+    if (!eval_.spectrum(U, raw, noise)) {
+      ok = false;
+      return 0.0;
+    }
+    const double s = (U - a.U) / (b.U - a.U);
+    const la::Complex centre = 0.5 * (lerp(a.lam(j), b.lam(j), s) + lerp(a.lam(k), b.lam(k), s));
+    const la::Complex c = axis == Axis::real ? la::Complex(centre.real(), 0.0)
+                                             : la::Complex(0.0, centre.imag());
+    const auto [x, y] = pick_two(raw, c, c);
+    return coalescence_indicator(x, y);
+  }
+
   bool coalescence(const Point& a, const Point& b, const la::Index j, const la::Index k) {
     bool ok = true;
     const auto indicator = [&](const double U) {
-      la::ComplexVector raw;
-      double noise = 0.0;
-      if (!eval_.spectrum(U, raw, noise)) {
-        ok = false;
-        return 0.0;
-      }
-      const double s = (U - a.U) / (b.U - a.U);
-      const la::Complex centre = 0.5 * (lerp(a.lam(j), b.lam(j), s) + lerp(a.lam(k), b.lam(k), s));
-      const la::Complex c(centre.real(), 0.0);
-      const auto [x, y] = pick_two(raw, c, c);
-      return coalescence_indicator(x, y);
+      return cluster_indicator(a, b, j, k, U, Axis::real, ok);
     };
     const double fa = coalescence_indicator(a.lam(j), a.lam(k));
     const double fb = coalescence_indicator(b.lam(j), b.lam(k));
@@ -689,17 +701,7 @@ private:
     }
     bool ok = true;
     const auto indicator = [&](const double U) {
-      la::ComplexVector raw;
-      double n = 0.0;
-      if (!eval_.spectrum(U, raw, n)) {
-        ok = false;
-        return 0.0;
-      }
-      const double s = (U - a.U) / (b.U - a.U);
-      const la::Complex centre = 0.5 * (lerp(a.lam(j), b.lam(j), s) + lerp(a.lam(k), b.lam(k), s));
-      const la::Complex c(0.0, centre.imag());
-      const auto [x, y] = pick_two(raw, c, c);
-      return coalescence_indicator(x, y);
+      return cluster_indicator(a, b, j, k, U, Axis::imaginary, ok);
     };
     const double fa = coalescence_indicator(a.lam(j), a.lam(k));
     const double fb = coalescence_indicator(b.lam(j), b.lam(k));
