@@ -30,16 +30,15 @@ TEST(VerificationCheck, KnownDisagreementKeepsEvidence) {
 }
 
 // @req R-VER-1
-// all_checks() is the chapters in order. Computing every chapter twice would double the cost of
-// the whole catalogue (the CLI test runs it once), so only the cheap chapter 3 is recomputed and
-// compared; a chapter without published values is refused.
-TEST(VerificationCheck, AllChecksBeginWithChapterThree) {
-  const auto all = v::all_checks();
+// checks_of_chapter(3) is chapter 3's list; a chapter without published values is refused.
+// all_checks() (every chapter in order) costs the whole catalogue: it is computed once, by the
+// CLI test FlexbCommand.VerifyWritesTheReport, which finds chapters 3, 4 and 5 in its output,
+// and by the content rules of tests/documents (NFR-TRACE-7).
+TEST(VerificationCheck, ChaptersOfTheCatalogue) {
   const auto ch3 = v::checks_of_chapter(3);
-  ASSERT_GT(all.size(), ch3.size());
-  for (std::size_t i = 0; i < ch3.size(); ++i) {
-    EXPECT_EQ(all[i].id, ch3[i].id);
-  }
-  EXPECT_EQ(all.back().id.rfind("T5.14/", 0), 0U) << "chapter 5 ends the catalogue";
+  ASSERT_FALSE(ch3.empty());
+  EXPECT_EQ(ch3.front().id.rfind("C3", 0), 0U) << ch3.front().id;
+  EXPECT_EQ(ch3.size(), v::chapter3_checks().size());
   EXPECT_THROW((void)v::checks_of_chapter(6), flexb::InvalidArgument);
+  EXPECT_THROW((void)v::checks_of_chapter(2), flexb::InvalidArgument);
 }

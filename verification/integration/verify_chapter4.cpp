@@ -113,18 +113,38 @@ TEST(Chapter4, TableOneStepCountsAndMinimumStep) {
 }
 
 // Sec. 4.1.2, Figs. 4.9, 4.10: without damping the energy (4.5) rises in retraction (test
-// case 1) and falls in extrusion (test case 2). Shortened to 0.5 s with a constant Δt = 5e-4 s
-// (the sign of the change does not depend on the step control; measured ×1.27 and ×0.8).
+// case 1) and falls in extrusion (test case 2). Shortened to 0.5 s with a constant Δt = 1e-3 s
+// (the trend does not depend on the step control; measured ×1.27 and ×0.8 over 1.4 s). Not only
+// the end values: the energy's minimum and maximum over each 0.1 s window rise (fall) from
+// window to window — the steady trend the figures show (measured over the full 1.4 s too).
 // @req R-RUN-2 R-INV-1
 TEST(Chapter4, EnergyRisesInRetractionFallsInExtrusion) {
-  verify::BeamCase tc1 = verify::yuh_young_test_case(1, false);
-  tc1.t_end = 0.5;
-  const Balances retraction = balances(tc1, 1e-3, 1e-2);
-  EXPECT_GT(retraction.energy_end, 1.1 * retraction.energy_start);
-  verify::BeamCase tc2 = verify::yuh_young_test_case(2, false);
-  tc2.t_end = 0.5;
-  const Balances extrusion = balances(tc2, 1e-3, 1e-2);
-  EXPECT_LT(extrusion.energy_end, extrusion.energy_start);
+  const auto windows = [](const int k) {
+    verify::BeamCase c = verify::yuh_young_test_case(k, false);
+    c.t_end = 0.5;
+    integ::Options o = verify::thesis_options(c);
+    o.control = integ::StepControl::constant;
+    o.dt = 1e-3;
+    o.output_interval = 5e-3;
+    std::array<std::array<double, 2>, 5> w{};  // {min, max} per 0.1 s
+    for (auto& x : w) {
+      x = {HUGE_VAL, -HUGE_VAL};
+    }
+    (void)verify::run_case(c, o, [&](const verify::RunRow& row) {
+      const auto i = std::min<std::size_t>(4, static_cast<std::size_t>(row.sample.state.t / 0.1));
+      w[i] = {std::min(w[i][0], row.energy), std::max(w[i][1], row.energy)};
+    });
+    return w;
+  };
+  const auto retraction = windows(1);
+  const auto extrusion = windows(2);
+  for (std::size_t i = 1; i < 5; ++i) {
+    EXPECT_GT(retraction[i][0], retraction[i - 1][0]) << "window " << i;
+    EXPECT_GT(retraction[i][1], retraction[i - 1][1]) << "window " << i;
+    EXPECT_LT(extrusion[i][0], extrusion[i - 1][0]) << "window " << i;
+    EXPECT_LT(extrusion[i][1], extrusion[i - 1][1]) << "window " << i;
+  }
+  EXPECT_GT(retraction[4][1], 1.1 * retraction[0][1]);
 }
 
 // Sec. 4.1.3, Figs. 4.11–4.14, test case 1 without damping: the two sides of (4.6) agree within
@@ -422,4 +442,76 @@ TEST(Chapter4, ScaledFrequenciesEqualDirectSolve) {
       }
     }
   }
+}
+
+// NFR-INT-2: at equal accuracy the error-controlled Newmark needs fewer steps than the jerk
+// rule. Test case 1 with its damping, shortened to 0.3 s so that the test stays seconds long in
+// the coverage build (the full 1.4 s run is bench_integration's BM_ErrorVsJerkStepRatio).
+// Accuracy = the max tip error, sampled every 10 ms, against a converged reference (Richardson
+// extrapolation R(h) of constant steps, h = 5e-4 s). The reference's error estimate |R(h) − R(2h)|
+// bounds the error of R(2h); R(h) is O(h⁴), 16× better, so an estimate < 20 % of the jerk run's
+// error leaves the reference < 1.3 % of it: it cannot decide the comparison (the ratio is the
+// same to 3 digits with h = 2.5e-4 and 1e-3 s). The error-controlled steps at exactly the jerk
+// run's error are interpolated in (log error, log steps) between the two bracketing tolerances
+// of a quarter-decade sequence (the earlier benchmark matched errors only within 10 %, which
+// for a second-order method is a 5 % difference in steps — as large as the effect). Measured:
+// jerk 411 steps, error control 374 (ratio 0.91), a constant step 0.78; over 1.4 s: 1289,
+// 1228 (0.953), 0.76. The assertion is the requirement's: ratio < 1.
+// @req NFR-INT-2 R-INT-3
+TEST(Chapter4, ErrorControlNeedsFewerStepsThanJerkAtEqualAccuracy) {
+  constexpr double kInterval = 0.01;  // s
+  verify::BeamCase c = verify::yuh_young_test_case(1, true);
+  c.t_end = 0.3;
+  const verify::TipReference reference = verify::converged_tip_reference(c, 5e-4, kInterval);
+  const verify::TipSamples jerk = verify::sampled_tip(c, verify::thesis_options(c), kInterval);
+  ASSERT_EQ(jerk.summary.status, integ::Status::completed);
+  const double jerk_error = verify::max_difference(jerk.tip, reference.tip);
+  EXPECT_LT(reference.error_estimate, 0.2 * jerk_error);
+  std::vector<double> tolerances;
+  for (int k = 16; k <= 24; ++k) {
+    tolerances.push_back(std::pow(10.0, -0.25 * k));  // 1e-4 … 1e-6
+  }
+  const verify::WorkAtError w = verify::work_at_error(
+      [&](const double tol) {
+        integ::Options o = verify::thesis_options(c);
+        o.control = integ::StepControl::error;
+        o.tolerance = tol;
+        return verify::sampled_tip(c, o, kInterval);
+      },
+      tolerances, reference.tip, jerk_error);
+  ASSERT_TRUE(w.bracketed);
+  // The interpolation is local: the bracketing runs lie within a factor 1.5 of the jerk's error.
+  EXPECT_LT(w.error_coarse, 1.5 * jerk_error);
+  EXPECT_GT(w.error_fine, jerk_error / 1.5);
+  EXPECT_LT(w.steps, static_cast<double>(jerk.summary.steps))
+      << "error control " << w.steps << " steps, jerk " << jerk.summary.steps;
+}
+
+// R-RUN-8: App. C Table 1's runs, the part the table does not print — their accuracy, and
+// what the step count would be without damping. Simulation 7 here (the shortest run); all eight
+// rows are checks of the catalogue's long list (TableC1/*/tip_error). Accuracy: max tip error
+// (every 10 ms) against a Richardson reference (h = 5e-4 s; estimate < 20 % of the error, so
+// the reference is < 1.3 % of it — see the test above; measured 13 %) below 2 % of the run's
+// largest |tip| (the Ch. 4 figures resolve about 1 % of their full scale; measured 0.13 %).
+// Without damping the jerk rule resolves the high modes that Yuh–Young's β_c K damps out, and
+// needs > 5× the steps (measured 1987 against 316; test cases: ≈ 21×), evidence that Table 1's
+// counts (297 here) come from damped runs, as Sec. 4.1.1 says.
+// @req R-RUN-8 R-RUN-5
+TEST(Chapter4, TableOneRunsAccuracyAndUndampedSteps) {
+  constexpr double kInterval = 0.01;  // s
+  const verify::BeamCase damped = verify::yuh_young_simulation(7, true);
+  const verify::TipReference reference = verify::converged_tip_reference(damped, 5e-4, kInterval);
+  const verify::TipSamples run =
+      verify::sampled_tip(damped, verify::thesis_options(damped), kInterval);
+  const double error = verify::max_difference(run.tip, reference.tip);
+  double amplitude = 0.0;
+  for (const double y : reference.tip) {
+    amplitude = std::max(amplitude, std::abs(y));
+  }
+  EXPECT_LT(reference.error_estimate, 0.2 * error);
+  EXPECT_LT(error, 0.02 * amplitude);
+  const verify::BeamCase undamped = verify::yuh_young_simulation(7, false);
+  const auto free = verify::run_case(undamped, verify::thesis_options(undamped));
+  ASSERT_EQ(free.summary.status, integ::Status::completed);
+  EXPECT_GT(free.summary.steps, 5 * run.summary.steps);
 }
