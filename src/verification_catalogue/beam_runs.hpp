@@ -173,8 +173,8 @@ struct WorkAtError {
 /// The Chapter 4 checks that need whole damped runs: App. C Table 1 (steps and Δt_min of eight
 /// runs; their accuracy against a converged reference, with the undamped step counts), Table 4.3
 /// (the perturbation's late-amplitude reduction, a documented disagreement) and the 4-element
-/// beam's energy conservation over 10⁴ steps (R-INT-5). Not part of all_checks() (which the coverage build evaluates in its tests);
-/// `flexb verify` lists them after all_checks().
+/// beam's energy conservation over 10⁴ steps (R-INT-5). Part of checks_of_chapter(4) and so of
+/// all_checks(), after chapter4_checks().
 [[nodiscard]] std::vector<Check> chapter4_long_checks();
 
 }  // namespace flexb::verify

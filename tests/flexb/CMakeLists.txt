@@ -6,6 +6,11 @@ target_compile_definitions(test_flexb PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>"
                            FLEXB_VERSION="${PROJECT_VERSION}")
 add_dependencies(test_flexb flexb)
 
+# flexb stability: the real binary on shipped Chapter 5 scenes (few elements: seconds).
+flexb_test(NAME test_stability SOURCES test_stability.cpp USES contracts)
+target_compile_definitions(test_stability PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>")
+add_dependencies(test_stability flexb)
+
 # flexb run (tests/flexb/test_run.cpp): the binary on short copies of the shipped scenes, and
 # the scene keys of [time] in-process.
 flexb_test(NAME test_run SOURCES test_run.cpp

@@ -30,8 +30,15 @@ TEST(VerificationCheck, KnownDisagreementKeepsEvidence) {
 }
 
 // @req R-VER-1
-TEST(VerificationCheck, AllChecksConcatenatesChapters) {
-  const auto all = v::all_checks();
-  EXPECT_EQ(all.size(), v::chapter3_checks().size() + v::chapter4_checks().size() +
-                            v::chapter5_checks().size());
+// checks_of_chapter(3) is chapter 3's list; a chapter without published values is refused.
+// all_checks() (every chapter in order) costs the whole catalogue: it is computed once, by the
+// CLI test FlexbCommand.VerifyWritesTheReport, which finds chapters 3, 4 and 5 in its output,
+// and by the content rules of tests/documents (NFR-TRACE-7).
+TEST(VerificationCheck, ChaptersOfTheCatalogue) {
+  const auto ch3 = v::checks_of_chapter(3);
+  ASSERT_FALSE(ch3.empty());
+  EXPECT_EQ(ch3.front().id.rfind("C3", 0), 0U) << ch3.front().id;
+  EXPECT_EQ(ch3.size(), v::chapter3_checks().size());
+  EXPECT_THROW((void)v::checks_of_chapter(6), flexb::InvalidArgument);
+  EXPECT_THROW((void)v::checks_of_chapter(2), flexb::InvalidArgument);
 }
