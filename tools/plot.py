@@ -7,7 +7,8 @@ Usage: plot.py KIND CSV PNG [KIND CSV PNG ...]   (several plots, one start-up of
   loci            loci CSV (U, then pairs re_1, im_1, re_2, im_2, ...): eigenvalue loci,
                   real and imaginary parts against U
   work-precision  work-precision.csv (method, elements, tolerance, steps, cpu_seconds, error):
-                  error against CPU time, log-log, one curve per method (and element count)
+                  error against CPU time, log-log, one curve per method, one panel per
+                  element count
   checks          checks.csv of flexb verify --report: |computed - published| / tolerance
 The PNG is written to a temporary name and renamed, so a failed plot leaves no file.
 Exit status: 0 drawn, 1 bad data, 2 bad usage.
@@ -85,21 +86,55 @@ def loci(header, rows, fig):
 
 
 def work_precision(header, rows, fig):
-    ax = fig.add_subplot(1, 1, 1)
+    """One panel per element count (2 x 2 for four), one curve per method; the tolerance
+    sequence runs along each curve. Rows without a positive finite error or CPU time (a run
+    that did not complete) are left out."""
     im, ie = header.index("method"), header.index("elements")
     ic, ir = header.index("cpu_seconds"), header.index("error")
-    curves = {}
+    panels = {}
     for r in rows:
-        curves.setdefault(f"{r[im]}, {r[ie]} elements", []).append((float(r[ic]), float(r[ir])))
-    for label, pts in sorted(curves.items()):
-        pts = [p for p in sorted(pts) if p[0] > 0 and p[1] > 0]
-        if pts:
-            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label)
-    ax.set_xlabel("CPU time [s]")
-    ax.set_ylabel("error")
-    ax.set_title("Work-precision: what accuracy costs")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize="small")
+        try:
+            x, y = float(r[ic]), float(r[ir])
+        except ValueError:
+            continue
+        if x > 0 and y > 0 and math.isfinite(x) and math.isfinite(y):
+            panels.setdefault(int(float(r[ie])), {}).setdefault(r[im], []).append((x, y))
+    if not panels:
+        raise ValueError("no row with a positive error and CPU time")
+    floors = {}  # the mesh error of each element count: the floor of the total error
+    if "mesh_error" in header:
+        iz = header.index("mesh_error")
+        for r in rows:
+            try:
+                floors[int(float(r[ie]))] = float(r[iz])
+            except ValueError:
+                pass
+    counts = sorted(panels)
+    methods = sorted({m for p in panels.values() for m in p})
+    colours = {m: f"C{i}" for i, m in enumerate(methods)}
+    markers = {m: "osD^v<>"[i % 7] for i, m in enumerate(methods)}
+    cols = 1 if len(counts) == 1 else 2
+    nrows = (len(counts) + cols - 1) // cols
+    first = None
+    for k, n in enumerate(counts):
+        ax = fig.add_subplot(nrows, cols, k + 1, sharex=first, sharey=first)
+        first = first or ax
+        for m in methods:
+            pts = panels[n].get(m)
+            if pts:
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker=markers[m],
+                          color=colours[m], markersize=4, label=m)
+        if n in floors and floors[n] > 0 and math.isfinite(floors[n]):
+            ax.axhline(floors[n], color="grey", linestyle="--", linewidth=1,
+                       label="mesh error" if k == 0 else None)
+        ax.set_title(f"{n} element{'s' if n != 1 else ''}", fontsize="medium")
+        ax.grid(True, which="both", alpha=0.3)
+        if k % cols == 0:
+            ax.set_ylabel("max tip error [m]")
+        if k >= len(counts) - cols:
+            ax.set_xlabel("CPU time [s]")
+    first.legend(fontsize="small")
+    fig.suptitle("Work-precision: what accuracy costs (total error vs CPU time)")
 
 
 def checks(header, rows, fig):
@@ -139,7 +174,8 @@ def draw(kind, csv_path, png):
         header, rows = read(csv_path)
         if not rows:
             raise ValueError(f"{csv_path}: no data rows")
-        height = 4.0 + (0.15 * len(rows) if kind == "checks" else 2.0)
+        height = 4.0 + (0.15 * len(rows) if kind == "checks" else
+                        4.0 if kind == "work-precision" else 2.0)
         fig = plt.figure(figsize=(8.0, min(height, 40.0)))
         KINDS[kind](header, rows, fig)
         fig.tight_layout()

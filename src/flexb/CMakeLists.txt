@@ -3,7 +3,8 @@
 # The modules the main program uses (module-guide/MG.md): add yours to this list.
 set(flexb_main_uses problem_definition output verification_catalogue stability_analysis
                     dynamic_equations data_base
-                    linear_algebra contracts)
+                    linear_algebra contracts
+                    work_precision time_integration)
 
 file(GLOB flexb_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 list(SORT flexb_commands)

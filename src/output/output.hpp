@@ -162,6 +162,8 @@ public:
 
   /// Reports the state after a step (t s, L m, dt s, steps so far).
   void update(double t, double L, double dt, std::int64_t steps);
+  /// Reports a free text instead (a study of many runs: "run 12 of 120: …"); same throttling.
+  void update(std::string_view text);
   /// Ends the line (a newline) if anything was printed; idempotent.
   void finish();
   [[nodiscard]] bool printed() const noexcept { return printed_; }

@@ -37,12 +37,22 @@ void Progress::update(const double t, const double L, const double dt, const std
   if (now - started_ < kQuietSeconds || (last_ >= 0.0 && now - last_ < kRedrawSeconds)) {
     return;
   }
-  last_ = now;
   std::array<char, 160> line{};
-  (void)std::snprintf(line.data(), line.size(),
-                      "\rt = %.6g s  L = %.6g m  dt = %.3g s  steps = %lld   ", t, L, dt,
-                      static_cast<long long>(steps));
-  err_ << line.data() << std::flush;
+  (void)std::snprintf(line.data(), line.size(), "t = %.6g s  L = %.6g m  dt = %.3g s  steps = %lld",
+                      t, L, dt, static_cast<long long>(steps));
+  update(std::string_view(line.data()));
+}
+
+void Progress::update(const std::string_view text) {
+  if (!enabled_ || finished_) {
+    return;
+  }
+  const double now = clock_();
+  if (now - started_ < kQuietSeconds || (last_ >= 0.0 && now - last_ < kRedrawSeconds)) {
+    return;
+  }
+  last_ = now;
+  err_ << '\r' << text << "   " << std::flush;
   printed_ = true;
 }
 

@@ -10,3 +10,8 @@ add_dependencies(test_flexb flexb)
 flexb_test(NAME test_stability SOURCES test_stability.cpp USES contracts)
 target_compile_definitions(test_stability PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>")
 add_dependencies(test_stability flexb)
+
+# flexb accuracy (the work-precision study) through the real binary.
+flexb_test(NAME test_accuracy SOURCES test_accuracy.cpp USES contracts)
+target_compile_definitions(test_accuracy PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>")
+add_dependencies(test_accuracy flexb)

@@ -198,6 +198,27 @@ TEST(Progress, QuietThenThrottledThenFinished) {
   (void)out::Progress::stderr_is_terminal();  // either answer is valid; it must not fail
 }
 
+// @req R-OUT-4
+// The free-text form (a study of many runs) obeys the same rules: nothing in the first second,
+// the text after it, at most one redraw per 0.2 s.
+TEST(Progress, FreeTextSameThrottling) {
+  double now = 0.0;
+  std::ostringstream err;
+  {
+    out::Progress p(true, err, [&] { return now; });
+    now = 0.9;
+    p.update("run 1 of 10");
+    EXPECT_EQ(err.str(), "");
+    now = 1.1;
+    p.update("run 2 of 10");
+    EXPECT_NE(err.str().find("\rrun 2 of 10"), std::string::npos) << err.str();
+    now = 1.2;
+    p.update("run 3 of 10");
+    EXPECT_EQ(err.str().find("run 3"), std::string::npos) << "redrawn at most every 0.2 s";
+  }
+  EXPECT_EQ(err.str().back(), '\n');
+}
+
 // @req R-OUT-5
 // Every plot kind draws a PNG from a small CSV; bad data is a returned failure, not a throw.
 TEST(Plot, EveryKindDrawsAPng) {

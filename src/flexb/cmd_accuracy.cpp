@@ -1,0 +1,228 @@
+// flexb accuracy SCENE --out DIR: the work–precision study (issue 5 "Show what accuracy costs in
+// time"; SCENES.md). Writes DIR/work-precision.csv, DIR/work-precision.json (the references,
+// the mesh order, the equal-accuracy step ratio) and the plot DIR/work-precision.png (unless
+// --no-plot; --plot=FILE puts it elsewhere).
+#include "contracts/contracts.hpp"
+#include "data_base/data_base.hpp"
+#include "flexb/command.hpp"
+#include "linear_algebra/linear_algebra.hpp"
+#include "output/output.hpp"
+#include "problem_definition/model.hpp"
+#include "problem_definition/scene.hpp"
+#include "verification_catalogue/beam_runs.hpp"
+#include "work_precision/work_precision.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flexb::cli {
+
+namespace {
+
+struct AccuracyOptions {
+  std::string scene;
+  std::string out;
+  std::vector<int> elements{2, 4, 8, 16};
+  std::vector<std::string> methods;
+  double rho_infinity = 0.8;
+  int tolerances = 6;
+  int reference_steps = 4096;
+  double min_cpu = 0.02;
+  bool no_plot = false;
+  AnalysisOptions analysis;
+};
+
+/// The scene's initial deflection on a model of any element count (Ẏ = 0).
+wp::InitialShape initial_shape(const scene::Scene& s) {
+  const double scale = s.initial.tip_deflection;
+  const double t_start = s.derived.t_start;
+  if (s.initial.shape == scene::InitialShape::similarity_1) {
+    const double rho_A = s.beam->rho_A;
+    const double EI = s.beam->EI;
+    return [=](const db::Model& model) {
+      return la::Vector(scale * verify::first_similarity_pair(model.n_elements(), rho_A, EI).S);
+    };
+  }
+  return [=](const db::Model& model) {
+    return verify::tip_load_shape(model, model.axial_state(t_start).L, scale);
+  };
+}
+
+wp::StudySpec study_spec(const scene::Scene& s, const AccuracyOptions& o) {
+  if (s.is_pipe()) {
+    throw s.error("pipe", "a table", "a beam scene: flexb accuracy studies a beam's tip deflection");
+  }
+  if (!s.time) {
+    throw s.error("time", "(missing)", "a [time] table with end (the study runs over it)");
+  }
+  if (s.tip.support != scene::Support::free) {
+    throw s.error("tip.support", scene::to_string(s.tip.support),
+                  "\"free\" (the study measures the tip deflection)");
+  }
+  if (s.initial.tip_deflection == 0.0) {
+    throw s.error("initial.tip_deflection", "0",
+                  "a non-zero initial deflection (a beam at rest stays at rest: no error to "
+                  "measure)");
+  }
+  wp::StudySpec spec;
+  spec.model = scene::model_spec(s);
+  spec.initial = initial_shape(s);
+  spec.t_start = s.time->start;
+  spec.t_end = s.time->end;
+  spec.elements = o.elements;
+  if (!o.methods.empty()) {
+    spec.methods.clear();
+    for (const std::string& name : o.methods) {
+      const auto m = wp::method_from_string(name);
+      if (!m) {  // unreachable: --methods is checked at parse time
+        throw InvalidArgument("flexb accuracy", "--methods", name, "a method name");
+      }
+      spec.methods.push_back(*m);
+    }
+  }
+  spec.rho_infinity = o.rho_infinity;
+  spec.initial_dt = s.time->dt;
+  spec.jerk_critical = s.time->jerk_critical;
+  spec.tolerances = o.tolerances;
+  spec.reference_steps_per_period = o.reference_steps;
+  spec.min_cpu_seconds = o.min_cpu;
+  wp::check_spec(spec);
+  return spec;
+}
+
+out::Json summary_json(const scene::Scene& s, const wp::StudySpec& spec,
+                       const wp::StudyResult& r, const double ratio, const int ratio_elements) {
+  out::Json j;
+  j.set("scene", s.file).set("title", s.title).set("version", version());
+  j.set("effects", out::Json::strings(s.effects.names()));
+  j.set("status", r.reference_failed ? "reference failed: " + r.message : std::string("completed"));
+  j.set("t_start", spec.t_start).set("t_end", spec.t_end);
+  j.set("first_period_s", r.first_period);
+  j.set("output_points", static_cast<std::int64_t>(r.grid.size()));
+  j.set("rho_infinity", spec.rho_infinity);
+  out::Json refs = out::Json::Array{};
+  for (const wp::MeshReference& m : r.references) {
+    out::Json x;
+    x.set("elements", m.elements).set("dt", m.dt).set("steps", static_cast<std::int64_t>(m.steps));
+    x.set("uncertainty_m", m.uncertainty).set("mesh_error_m", m.mesh_error);
+    refs.push(std::move(x));
+  }
+  j.set("time_references", std::move(refs));
+  j.set("mesh_reference", r.extrapolated ? "richardson" : "finest-mesh");
+  j.set("mesh_order", r.mesh_order).set("mesh_order_estimated", r.mesh_order_estimated);
+  out::Json eq;
+  eq.set("elements", ratio_elements).set("jerk_critical", spec.jerk_critical);
+  eq.set("error_over_jerk_steps", ratio);
+  j.set("equal_accuracy_newmark_error_vs_jerk", std::move(eq));
+  long failed = 0;
+  for (const wp::Row& row : r.rows) {
+    failed += row.status == integ::Status::completed ? 0 : 1;
+  }
+  j.set("runs", static_cast<std::int64_t>(r.rows.size()));
+  j.set("runs_not_completed", static_cast<std::int64_t>(failed));
+  return j;
+}
+
+int run_accuracy(const AccuracyOptions& o) {
+  const scene::Scene s = scene::read_scene_file(o.scene);
+  const wp::StudySpec spec = study_spec(s, o);
+  const std::filesystem::path dir(o.out);
+  out::Progress progress(o.analysis.progress(), std::cerr);
+  const wp::StudyResult r = wp::run_study(spec, [&](const wp::StudyProgress& p) {
+    progress.update("accuracy: run " + std::to_string(p.index + 1) + " of " +
+                    std::to_string(p.total) + ": " + std::string(p.what));
+  });
+  progress.finish();
+
+  // The equal-accuracy step ratio (NFR-INT-2) on the scene's mesh, else the finest.
+  int ratio_elements = spec.elements.back();
+  for (const int n : spec.elements) {
+    ratio_elements = n == s.beam->elements ? n : ratio_elements;
+  }
+  const double ratio = wp::equal_accuracy_step_ratio(r, ratio_elements, wp::Method::newmark_error,
+                                                     wp::Method::newmark_jerk, spec.jerk_critical);
+  {
+    out::AtomicFile csv(dir / "work-precision.csv");
+    wp::write_csv(r, csv.stream());
+    csv.commit();
+  }
+  out::write_file_atomically(dir / "work-precision.json",
+                             summary_json(s, spec, r, ratio, ratio_elements).dump() + "\n");
+  if (r.reference_failed) {
+    std::cerr << "flexb accuracy: " << r.message << "\n";
+    return kAnalysisSaysNo;
+  }
+  long failed = 0;
+  for (const wp::Row& row : r.rows) {
+    failed += row.status == integ::Status::completed ? 0 : 1;
+  }
+  std::cout << "work-precision study of " << s.file << ": " << r.rows.size() << " runs in "
+            << (dir / "work-precision.csv").string() << "\n";
+  std::cout << "mesh reference: "
+            << (r.extrapolated ? "Richardson in the element count, p = " +
+                                     out::format_double(r.mesh_order) +
+                                     (r.mesh_order_estimated ? " (observed)" : " (given)")
+                               : std::string("the finest mesh (no extrapolation)"))
+            << "\n";
+  if (std::isfinite(ratio)) {
+    std::cout << "at the time error of newmark-jerk (J_cr = " << out::format_double(spec.jerk_critical)
+              << ", " << ratio_elements << " elements) newmark-error needs "
+              << out::format_double(std::round(ratio * 1000.0) / 1000.0) << " x its steps\n";
+  }
+  if (!o.no_plot) {
+    const std::filesystem::path png =
+        o.analysis.plot_file().empty() ? dir / "work-precision.png"
+                                       : std::filesystem::path(o.analysis.plot_file());
+    const out::PlotResult p = out::plot(out::PlotKind::work_precision, dir / "work-precision.csv", png);
+    if (!p.ok) {
+      std::cerr << "flexb accuracy: no plot (" << p.message << ")\n";
+    }
+  }
+  if (failed > 0) {
+    std::cerr << "flexb accuracy: " << failed << " run(s) did not complete (see the status column)\n";
+    return kAnalysisSaysNo;
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+Registration register_accuracy(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "accuracy",
+      "Work-precision study: error against CPU time for each integrator and step control, "
+      "tolerance and element count, with the time and mesh errors separated");
+  auto opts = std::make_shared<AccuracyOptions>();
+  cmd->add_option("scene", opts->scene, "The scene file (TOML)")->required();
+  cmd->add_option("--out", opts->out, "Directory for work-precision.csv, .json and .png")
+      ->required();
+  cmd->add_option("--elements", opts->elements, "Element counts, ascending (default 2,4,8,16)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, scene::kMaxElements));
+  cmd->add_option("--methods", opts->methods,
+                  "Methods (default all): newmark-constant, newmark-jerk, newmark-error, "
+                  "galpha-constant, galpha-error")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"newmark-constant", "newmark-jerk", "newmark-error",
+                             "galpha-constant", "galpha-error"}));
+  cmd->add_option("--rho-inf", opts->rho_infinity, "rho_infinity of generalised-alpha (default 0.8)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--tolerances", opts->tolerances, "Tolerances per method (default 6, >= 5)")
+      ->check(CLI::Range(5, 30));
+  cmd->add_option("--reference-steps", opts->reference_steps,
+                  "Steps per first period of the fine time reference (default 4096, >= 64)")
+      ->check(CLI::Range(64, 1 << 20));
+  cmd->add_option("--min-cpu", opts->min_cpu,
+                  "Repeat each run until it has taken this much CPU time, s (default 0.02)")
+      ->check(CLI::Range(0.0, 60.0));
+  cmd->add_flag("--no-plot", opts->no_plot, "Do not draw work-precision.png");
+  opts->analysis.add_to(*cmd);
+  set_example(*cmd, "flexb accuracy scenes/ch4-yuh-young-tc1.toml --out accuracy-tc1");
+  return {cmd, [opts] { return run_accuracy(*opts); }};
+}
+
+}  // namespace flexb::cli

@@ -1,0 +1,477 @@
+// Work precision: the study, its references and the separation of the errors.
+// See work_precision.hpp and interfaces/work_precision.md.
+#include "work_precision/work_precision.hpp"
+
+#include "contracts/contracts.hpp"
+#include "dynamic_equations/beam_system.hpp"
+#include "output/output.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <ostream>
+#include <string>
+#include <utility>
+
+namespace flexb::wp {
+
+namespace {
+
+constexpr std::array<Method, 5> kMethods{Method::newmark_constant, Method::newmark_jerk,
+                                         Method::newmark_error, Method::galpha_constant,
+                                         Method::galpha_error};
+
+bool is_constant(const Method m) {
+  return m == Method::newmark_constant || m == Method::galpha_constant;
+}
+
+/// The tip deflection's index among the free DOFs.
+la::Index tip_index(const db::Model& model) {
+  return model.free_dof(model.node_dof(model.tip_node(), 0));
+}
+
+std::string short_number(const double x) {
+  std::array<char, 32> b{};
+  (void)std::snprintf(b.data(), b.size(), "%.3g", x);
+  return b.data();
+}
+
+/// The shortest first natural period over the run (finest mesh): T_1 = 2π / max ω_1(L(t)),
+/// L sampled at 65 equally spaced instants (the profiles are smooth; the period only scales
+/// the step sequences).
+double first_period(const StudySpec& spec) {
+  const db::Model model(with_elements(spec.model, spec.elements.back()));
+  double omega = 0.0;
+  constexpr int kSamples = 64;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = spec.t_start + (spec.t_end - spec.t_start) * i / kSamples;
+    const double L = model.axial_state(t).L;
+    const dyn::ModalResult m = dyn::natural_frequencies(model, L);
+    if (m.status == la::Status::success && m.omega.size() > 0) {
+      omega = std::max(omega, m.omega(0));
+    }
+  }
+  require(omega > 0.0, "wp::run_study", "first natural frequency", omega,
+          "a stationary beam with a positive first natural frequency somewhere in the run");
+  return 2.0 * std::numbers::pi / omega;
+}
+
+/// One integration sampled at the grid; summary of the (last) run.
+struct Sampled {
+  integ::Summary summary;
+  std::vector<double> tip;
+  double cpu_seconds = 0.0;
+  int repeats = 0;
+};
+
+Sampled run_sampled(const dyn::BeamSystem& system, const la::Vector& y0,
+                    const std::vector<double>& grid, const integ::Options& options,
+                    const double min_cpu_seconds) {
+  const la::Index tip = tip_index(system.model());
+  const la::Vector v0 = la::zeros(system.n_dofs());
+  Sampled out;
+  constexpr int kMaxRepeats = 1000;
+  do {
+    HermiteSampler sampler(grid);
+    out.summary = integ::integrate(system, y0, v0, options, [&](const integ::Sample& s) {
+      sampler.add(s.state.t, s.state.y(tip), s.state.v(tip));
+    });
+    out.cpu_seconds += out.summary.cpu_seconds;
+    ++out.repeats;
+    if (out.repeats == 1) {
+      out.tip = sampler.samples();
+    }
+  } while (out.summary.status == integ::Status::completed && out.cpu_seconds < min_cpu_seconds &&
+           out.repeats < kMaxRepeats);
+  out.cpu_seconds /= out.repeats;
+  return out;
+}
+
+/// Pointwise Richardson extrapolation fine + (fine − coarse)/(r^p − 1).
+std::vector<double> richardson(const std::vector<double>& coarse, const std::vector<double>& fine,
+                               const double ratio, const double p) {
+  const double d = std::pow(ratio, p) - 1.0;
+  std::vector<double> r(fine.size());
+  for (std::size_t k = 0; k < fine.size(); ++k) {
+    r[k] = fine[k] + (fine[k] - coarse[k]) / d;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string_view to_string(const Method method) {
+  switch (method) {
+    case Method::newmark_constant: return "newmark-constant";
+    case Method::newmark_jerk: return "newmark-jerk";
+    case Method::newmark_error: return "newmark-error";
+    case Method::galpha_constant: return "galpha-constant";
+    case Method::galpha_error: return "galpha-error";
+  }
+  return "?";
+}
+
+std::optional<Method> method_from_string(const std::string_view name) {
+  for (const Method m : kMethods) {
+    if (to_string(m) == name) {
+      return m;
+    }
+  }
+  return std::nullopt;
+}
+
+std::span<const Method> all_methods() { return kMethods; }
+
+std::string_view tolerance_kind(const Method method) {
+  if (is_constant(method)) {
+    return "dt";
+  }
+  return method == Method::newmark_jerk ? "J_cr" : "relative";
+}
+
+void check_spec(const StudySpec& spec) {
+  constexpr const char* where = "wp::StudySpec";
+  require(static_cast<bool>(spec.initial), where, "initial", 0.0, "an initial-shape function");
+  require(std::isfinite(spec.t_start), where, "t_start", spec.t_start, "a finite time in s");
+  require(std::isfinite(spec.t_end) && spec.t_end > spec.t_start, where, "t_end", spec.t_end,
+          "a finite time > t_start = " + format_value(spec.t_start) + " s");
+  require(!spec.elements.empty(), where, "elements.size()", 0.0, "at least one element count");
+  for (std::size_t i = 0; i < spec.elements.size(); ++i) {
+    require(spec.elements[i] >= 1 && (i == 0 || spec.elements[i] > spec.elements[i - 1]), where,
+            "elements[" + std::to_string(i) + "]", spec.elements[i],
+            "ascending element counts >= 1");
+  }
+  require(!spec.methods.empty(), where, "methods.size()", 0.0, "at least one method");
+  require(spec.rho_infinity >= 0.0 && spec.rho_infinity <= 1.0, where, "rho_infinity",
+          spec.rho_infinity, "a value in [0, 1]");
+  require(std::isfinite(spec.initial_dt) && spec.initial_dt > 0.0, where, "initial_dt",
+          spec.initial_dt, "a finite step > 0 s");
+  require(std::isfinite(spec.jerk_critical) && spec.jerk_critical > 0.0, where, "jerk_critical",
+          spec.jerk_critical, "a finite J_cr > 0 m");
+  require(spec.tolerances >= 5, where, "tolerances", spec.tolerances,
+          "at least 5 tolerances per method (R-ACC-1)");
+  require(spec.output_intervals >= 10, where, "output_intervals", spec.output_intervals,
+          "at least 10 output intervals");
+  require(spec.reference_steps_per_period >= 64, where, "reference_steps_per_period",
+          spec.reference_steps_per_period, "at least 64 reference steps per period");
+  require(std::isfinite(spec.mesh_order) && spec.mesh_order >= 0.0, where, "mesh_order",
+          spec.mesh_order, "0 (estimate) or an order > 0");
+  require(std::isfinite(spec.min_cpu_seconds) && spec.min_cpu_seconds >= 0.0, where,
+          "min_cpu_seconds", spec.min_cpu_seconds, "a time >= 0 s");
+  require(spec.model.profile.has_value(), where, "model.profile", 0.0, "a model with a motion L(t)");
+  require(spec.model.tip == db::TipSupport::free, where, "model.tip",
+          static_cast<double>(spec.model.tip), "a free tip (the study measures its deflection)");
+  (void)with_elements(spec.model, 1);  // the single-region pre-condition
+}
+
+db::ModelSpec with_elements(const db::ModelSpec& spec, const int n) {
+  constexpr const char* where = "wp::with_elements";
+  require(n >= 1, where, "n", n, "an element count >= 1");
+  require(spec.regions.size() == 1, where, "spec.regions.size()",
+          static_cast<double>(spec.regions.size()), "one protruding region");
+  require(spec.regions[0].nodes.empty() && spec.extra_constraints.empty(), where,
+          "spec.regions[0].nodes.size()", static_cast<double>(spec.regions[0].nodes.size()),
+          "a region without explicit nodes and a model without extra constraints");
+  db::ModelSpec s = spec;
+  s.regions[0].n_elements = n;
+  s.regions[0].length_per_L = 1.0 / n;  // l = L/n
+  return s;
+}
+
+std::vector<double> tolerances(const StudySpec& spec, const Method method,
+                               const double first_period_s) {
+  std::vector<double> t;
+  for (int k = 0; k < spec.tolerances; ++k) {
+    if (is_constant(method)) {
+      t.push_back(first_period_s / (16.0 * std::pow(2.0, k)));
+    } else if (method == Method::newmark_jerk) {
+      t.push_back(spec.jerk_critical * std::pow(10.0, 2 - k));
+    } else {
+      t.push_back(std::pow(10.0, -3 - k));
+    }
+  }
+  return t;
+}
+
+integ::Options run_options(const StudySpec& spec, const Method method, const double tolerance) {
+  integ::Options o;
+  o.t_start = spec.t_start;
+  o.t_end = spec.t_end;
+  o.rho_infinity = spec.rho_infinity;
+  o.method = (method == Method::galpha_constant || method == Method::galpha_error)
+                 ? integ::Method::generalized_alpha
+                 : integ::Method::newmark;
+  o.dt = spec.initial_dt;
+  switch (method) {
+    case Method::newmark_constant:
+    case Method::galpha_constant:
+      o.control = integ::StepControl::constant;
+      o.dt = tolerance;
+      break;
+    case Method::newmark_jerk:
+      o.control = integ::StepControl::jerk;
+      o.jerk_critical = tolerance;
+      break;
+    case Method::newmark_error:
+    case Method::galpha_error:
+      o.control = integ::StepControl::error;
+      o.tolerance = tolerance;
+      break;
+  }
+  return o;
+}
+
+HermiteSampler::HermiteSampler(std::vector<double> grid) : grid_(std::move(grid)) {
+  require(!grid_.empty(), "wp::HermiteSampler", "grid.size()", 0.0, "at least one time");
+  for (std::size_t k = 1; k < grid_.size(); ++k) {
+    require(grid_[k] > grid_[k - 1], "wp::HermiteSampler", "grid[" + std::to_string(k) + "]",
+            grid_[k], "ascending times");
+  }
+  samples_.assign(grid_.size(), NAN);
+}
+
+void HermiteSampler::add(const double t, const double y, const double v) {
+  // A grid time within round-off of the time sum (1e-12 of the span) counts as reached.
+  const double eps = 1e-12 * std::max(1.0, std::abs(grid_.back() - grid_.front()));
+  if (!started_) {
+    while (next_ < grid_.size() && grid_[next_] <= t + eps) {
+      samples_[next_++] = y;  // grid times at (or before) the first state
+    }
+  } else {
+    const double h = t - t0_;
+    while (next_ < grid_.size() && grid_[next_] <= t + eps) {
+      const double u = h > 0.0 ? std::clamp((grid_[next_] - t0_) / h, 0.0, 1.0) : 1.0;
+      const double u2 = u * u;
+      const double u3 = u2 * u;
+      const double h00 = 2.0 * u3 - 3.0 * u2 + 1.0;
+      const double h10 = u3 - 2.0 * u2 + u;
+      const double h01 = -2.0 * u3 + 3.0 * u2;
+      const double h11 = u3 - u2;
+      samples_[next_++] = h00 * y0_ + h10 * h * v0_ + h01 * y + h11 * h * v;
+    }
+  }
+  started_ = true;
+  t0_ = t;
+  y0_ = y;
+  v0_ = v;
+}
+
+double max_difference(const std::span<const double> a, const std::span<const double> b) {
+  require(a.size() == b.size(), "wp::max_difference", "a.size()", static_cast<double>(a.size()),
+          "b.size() = " + std::to_string(b.size()));
+  double e = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double d = std::abs(a[k] - b[k]);
+    if (std::isnan(d)) {
+      return NAN;
+    }
+    e = std::max(e, d);
+  }
+  return e;
+}
+
+double observed_order(const std::span<const double> coarse, const std::span<const double> mid,
+                      const std::span<const double> fine, const double ratio) {
+  require(ratio > 1.0, "wp::observed_order", "ratio", ratio, "a refinement ratio > 1");
+  const double d1 = max_difference(coarse, mid);
+  const double d2 = max_difference(mid, fine);
+  if (!(d2 > 0.0) || !(d1 > 0.0)) {
+    return NAN;
+  }
+  return std::log(d1 / d2) / std::log(ratio);
+}
+
+StudyResult run_study(const StudySpec& spec, const ProgressSink& progress) {
+  check_spec(spec);
+  StudyResult result;
+  const double span = spec.t_end - spec.t_start;
+  for (int k = 0; k <= spec.output_intervals; ++k) {
+    result.grid.push_back(k == spec.output_intervals
+                              ? spec.t_end
+                              : spec.t_start + span * k / spec.output_intervals);
+  }
+  result.first_period = first_period(spec);
+
+  const auto n_meshes = static_cast<int>(spec.elements.size());
+  int total = n_meshes;
+  std::vector<std::vector<double>> tols;
+  for (const Method m : spec.methods) {
+    tols.push_back(tolerances(spec, m, result.first_period));
+    total += n_meshes * spec.tolerances;
+  }
+  int index = 0;
+  const auto report = [&](const std::string& what) {
+    if (progress) {
+      progress(StudyProgress{index, total, what});
+    }
+    ++index;
+  };
+
+  // 1. The time reference of each mesh: Newmark (1/4, 1/2) at constant Δt = span/N, span/2N
+  //    and span/4N; R_n = Richardson of the two finer runs with the method's order 2; its
+  //    uncertainty = max |R(2N, 4N) − R(N, 2N)|, the estimated error of the coarser
+  //    extrapolation (an upper estimate of the finer one's, whose error is O(Δt³)).
+  const double steps_per_second = spec.reference_steps_per_period / result.first_period;
+  const long n_base = std::max(16L, static_cast<long>(std::ceil(0.25 * steps_per_second * span)));
+  std::vector<dyn::BeamSystem> systems;
+  std::vector<la::Vector> initial;
+  for (const int n : spec.elements) {
+    report("reference, " + std::to_string(n) + " elements");
+    const db::Model model(with_elements(spec.model, n));
+    systems.emplace_back(model);
+    initial.push_back(spec.initial(model));
+    require(initial.back().size() == model.n_dofs(), "wp::StudySpec", "initial(model).size()",
+            static_cast<double>(initial.back().size()), "the model's number of DOFs");
+    std::array<Sampled, 3> runs;
+    integ::Options o = run_options(spec, Method::newmark_constant, 1.0);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      o.dt = span / static_cast<double>(n_base << i);
+      runs[i] = run_sampled(systems.back(), initial.back(), result.grid, o, 0.0);
+      if (runs[i].summary.status != integ::Status::completed) {
+        result.reference_failed = true;
+        result.message = "the time reference of " + std::to_string(n) +
+                         " elements (Newmark, constant dt = " + format_value(o.dt) +
+                         " s) did not complete: " +
+                         std::string(integ::to_string(runs[i].summary.status)) + ": " +
+                         runs[i].summary.message;
+        return result;
+      }
+    }
+    MeshReference ref;
+    ref.elements = n;
+    ref.steps = runs[2].summary.steps;
+    ref.dt = o.dt;
+    ref.tip = richardson(runs[1].tip, runs[2].tip, 2.0, 2.0);
+    ref.uncertainty = max_difference(ref.tip, richardson(runs[0].tip, runs[1].tip, 2.0, 2.0));
+    result.references.push_back(std::move(ref));
+  }
+
+  // 2. The mesh-converged reference R_∞: Richardson in the element count from the two finest
+  //    meshes, with p given or observed on the three finest (equal ratios needed).
+  const auto& refs = result.references;
+  result.reference_tip = refs.back().tip;
+  if (n_meshes >= 2) {
+    const int n_fine = spec.elements[static_cast<std::size_t>(n_meshes - 1)];
+    const int n_mid = spec.elements[static_cast<std::size_t>(n_meshes - 2)];
+    const double ratio = static_cast<double>(n_fine) / n_mid;
+    double p = spec.mesh_order;
+    if (p == 0.0 && n_meshes >= 3) {
+      const int n_coarse_mesh = spec.elements[static_cast<std::size_t>(n_meshes - 3)];
+      const double ratio2 = static_cast<double>(n_mid) / n_coarse_mesh;
+      if (std::abs(ratio2 - ratio) <= 1e-12 * ratio) {
+        p = observed_order(refs[refs.size() - 3].tip, refs[refs.size() - 2].tip, refs.back().tip,
+                           ratio);
+        result.mesh_order_estimated = true;
+      }
+    }
+    // Extrapolate only with a plausible order (0.5 … 12: an order outside says the meshes are
+    // not in the asymptotic range, or the differences are at the reference's round-off).
+    if (std::isfinite(p) && p >= 0.5 && p <= 12.0) {
+      result.reference_tip = richardson(refs[refs.size() - 2].tip, refs.back().tip, ratio, p);
+      result.extrapolated = true;
+      result.mesh_order = p;
+    } else {
+      result.mesh_order = result.mesh_order_estimated ? p : 0.0;
+    }
+  }
+  for (MeshReference& r : result.references) {
+    r.mesh_error = max_difference(r.tip, result.reference_tip);
+  }
+
+  // 3. The study runs.
+  for (std::size_t mi = 0; mi < spec.methods.size(); ++mi) {
+    const Method m = spec.methods[mi];
+    for (std::size_t e = 0; e < spec.elements.size(); ++e) {
+      for (const double tol : tols[mi]) {
+        report(std::string(to_string(m)) + ", " + std::to_string(spec.elements[e]) +
+               " elements, tolerance " + short_number(tol));
+        const Sampled s = run_sampled(systems[e], initial[e], result.grid, run_options(spec, m, tol),
+                                      spec.min_cpu_seconds);
+        Row row;
+        row.method = m;
+        row.elements = spec.elements[e];
+        row.tolerance = tol;
+        row.steps = s.summary.steps;
+        row.rejected = s.summary.rejected;
+        row.cpu_seconds = s.cpu_seconds;
+        row.repeats = s.repeats;
+        row.status = s.summary.status;
+        row.dt_min = s.summary.dt_min;
+        row.dt_max = s.summary.dt_max;
+        row.estimated_error = s.summary.error_estimate;
+        row.mesh_error = result.references[e].mesh_error;
+        if (row.status == integ::Status::completed) {
+          row.time_error = max_difference(s.tip, result.references[e].tip);
+          row.error = max_difference(s.tip, result.reference_tip);
+        } else {
+          row.time_error = NAN;
+          row.error = NAN;
+        }
+        result.rows.push_back(row);
+      }
+    }
+  }
+  return result;
+}
+
+double equal_accuracy_step_ratio(const StudyResult& result, const int elements,
+                                 const Method faster, const Method baseline,
+                                 const double baseline_tolerance) {
+  const Row* base = nullptr;
+  std::vector<const Row*> curve;
+  for (const Row& r : result.rows) {
+    if (r.elements != elements || r.status != integ::Status::completed) {
+      continue;
+    }
+    if (r.method == baseline &&
+        std::abs(r.tolerance - baseline_tolerance) <= 1e-9 * baseline_tolerance) {
+      base = &r;
+    }
+    if (r.method == faster && r.time_error > 0.0) {
+      curve.push_back(&r);
+    }
+  }
+  if (base == nullptr || !(base->time_error > 0.0) || curve.size() < 2) {
+    return NAN;
+  }
+  const double target = std::log(base->time_error);
+  for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
+    const double e0 = std::log(curve[i]->time_error);
+    const double e1 = std::log(curve[i + 1]->time_error);
+    if ((target - e0) * (target - e1) <= 0.0 && e0 != e1) {
+      const double w = (target - e0) / (e1 - e0);
+      const double log_steps = (1.0 - w) * std::log(static_cast<double>(curve[i]->steps)) +
+                               w * std::log(static_cast<double>(curve[i + 1]->steps));
+      return std::exp(log_steps) / static_cast<double>(base->steps);
+    }
+  }
+  return NAN;
+}
+
+std::vector<std::string> csv_columns() {
+  return {"method",         "elements",  "tolerance",  "steps",      "cpu_seconds",
+          "error",          "time_error", "mesh_error", "reference",  "mesh_order",
+          "tolerance_kind", "rejected",  "repeats",    "dt_min",     "dt_max",
+          "estimated_error", "reference_uncertainty", "status"};
+}
+
+void write_csv(const StudyResult& result, std::ostream& out) {
+  out::CsvWriter csv(out, csv_columns());
+  const std::string reference = result.extrapolated ? "richardson" : "finest-mesh";
+  for (const Row& r : result.rows) {
+    double uncertainty = NAN;
+    for (const MeshReference& m : result.references) {
+      if (m.elements == r.elements) {
+        uncertainty = m.uncertainty;
+      }
+    }
+    csv.row({to_string(r.method), r.elements, r.tolerance, static_cast<std::int64_t>(r.steps),
+             r.cpu_seconds, r.error, r.time_error, r.mesh_error, reference, result.mesh_order,
+             tolerance_kind(r.method), static_cast<std::int64_t>(r.rejected), r.repeats,
+             r.dt_min, r.dt_max, r.estimated_error, uncertainty, integ::to_string(r.status)});
+  }
+}
+
+}  // namespace flexb::wp

@@ -1,0 +1,196 @@
+// Module: work precision (behaviour-hiding module beyond the thesis's thirteen; see
+// module-guide/MG.md and interfaces/work_precision.md).
+// Secret: how the accuracy of a run is measured — how the converged reference solution is
+// obtained (Richardson extrapolation of two constant-step Newmark runs in Δt on each mesh, then
+// of the two finest meshes in the element count with the order p estimated from the three
+// finest), how histories of different step sequences are compared (cubic Hermite
+// interpolation from Y and Ẏ to a common output grid), and how the total error is separated
+// into its time-discretisation and mesh parts.
+//
+// A study runs every chosen integrator/step control of the time integration module at a
+// sequence of tolerances on each element count and reports, per run, the steps, the CPU
+// seconds and the maximum tip-deflection error over the run:
+//   time_error  = max_k |y_run(t_k) − R_n(t_k)|     (R_n: the time-converged reference, n elements)
+//   mesh_error  = max_k |R_n(t_k) − R_∞(t_k)|       (R_∞: extrapolated in the element count)
+//   error       = max_k |y_run(t_k) − R_∞(t_k)|     (total; ≤ time_error + mesh_error)
+#pragma once
+
+#include "data_base/data_base.hpp"
+#include "linear_algebra/linear_algebra.hpp"
+#include "time_integration/time_integration.hpp"
+
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace flexb::wp {
+
+/// The integrator/step-control pairs a study can compare (stable names: to_string).
+enum class Method {
+  newmark_constant,  ///< "newmark-constant": Newmark (1/4, 1/2), constant Δt; tolerance = Δt (s)
+  newmark_jerk,      ///< "newmark-jerk": the thesis's jerk rule (App. C II); tolerance = J_cr (m)
+  newmark_error,     ///< "newmark-error": Zienkiewicz–Xie local error control; relative tolerance
+  galpha_constant,   ///< "galpha-constant": generalised-α (ρ∞), constant Δt; tolerance = Δt (s)
+  galpha_error,      ///< "galpha-error": generalised-α with the error control; relative tolerance
+};
+
+[[nodiscard]] std::string_view to_string(Method method);
+/// The method of a stable name; empty when the name is unknown.
+[[nodiscard]] std::optional<Method> method_from_string(std::string_view name);
+/// Every method, in the order above.
+[[nodiscard]] std::span<const Method> all_methods();
+/// What the tolerance of a method is: "dt" (s), "J_cr" (m) or "relative".
+[[nodiscard]] std::string_view tolerance_kind(Method method);
+
+/// Y(t_start) of the model of a given element count (Ẏ(t_start) = 0).
+using InitialShape = std::function<la::Vector(const db::Model&)>;
+
+/// What a study is asked to do. Times in s.
+struct StudySpec {
+  /// The scene's model: one protruding region (root clamped, no extra constraints, no
+  /// explicit nodes), free tip, with a motion. Its element count is replaced by each of
+  /// `elements`.
+  db::ModelSpec model;
+  InitialShape initial;              ///< Y(t_start) for each mesh; not identically zero at the tip
+  double t_start = 0.0;
+  double t_end = 1.0;                ///< > t_start
+  std::vector<int> elements{2, 4, 8, 16};  ///< ascending, ≥ 1 each, at least one
+  std::vector<Method> methods{all_methods().begin(), all_methods().end()};
+  double rho_infinity = 0.8;         ///< ρ∞ of the generalised-α methods, [0, 1]
+  double initial_dt = 1e-6;          ///< first step of the adaptive controls, > 0
+  double jerk_critical = 1e-5;       ///< J_cr at the centre of the jerk sequence (the scene's), > 0
+  int tolerances = 6;                ///< tolerances per method, ≥ 5 (R-ACC-1)
+  int output_intervals = 1000;       ///< common output grid: this many equal intervals, ≥ 10
+  /// Constant steps of the time reference's finest run per period T_1 (the shortest first
+  /// natural period over the run); ≥ 64. The two coarser runs take 1/2 and 1/4 as many.
+  int reference_steps_per_period = 4096;
+  /// Mesh order p for the extrapolation in the element count; 0: estimated from the three
+  /// finest meshes (needs ≥ 3 meshes with a common ratio; else the finest mesh is the
+  /// reference). ≥ 0.
+  double mesh_order = 0.0;
+  /// Each run is repeated until its total CPU time reaches this (s); cpu_seconds is the mean.
+  /// ≥ 0 (0: one run).
+  double min_cpu_seconds = 0.0;
+};
+
+/// One run of the study.
+struct Row {
+  Method method = Method::newmark_constant;
+  int elements = 0;
+  double tolerance = 0.0;      ///< Δt (s), J_cr (m) or relative (see tolerance_kind)
+  long steps = 0;              ///< accepted steps
+  long rejected = 0;           ///< rejected attempts (error control)
+  double cpu_seconds = 0.0;    ///< processor time of one run (mean over `repeats`)
+  int repeats = 1;
+  double error = 0.0;          ///< max tip error against R_∞, m (total)
+  double time_error = 0.0;     ///< max tip error against R_n, m (time discretisation)
+  double mesh_error = 0.0;     ///< max |R_n − R_∞|, m (the mesh's part, same for every row of n)
+  double dt_min = 0.0;         ///< s
+  double dt_max = 0.0;         ///< s
+  double estimated_error = 0.0;  ///< the integrator's own accumulated estimate (relative)
+  integ::Status status = integ::Status::completed;
+};
+
+/// The time-converged reference of one mesh.
+struct MeshReference {
+  int elements = 0;
+  long steps = 0;              ///< of the finest constant-step run (the others have 1/2, 1/4)
+  double dt = 0.0;             ///< the finest run's step, s
+  /// max_k |R(2N, 4N) − R(N, 2N)|: the estimated error of the coarser extrapolation, an upper
+  /// estimate of the reference's own error, m.
+  double uncertainty = 0.0;
+  double mesh_error = 0.0;     ///< max |R_n − R_∞|, m
+  std::vector<double> tip;     ///< R_n on the output grid, m
+};
+
+/// What a study found.
+struct StudyResult {
+  std::vector<double> grid;                ///< output times t_k, s
+  std::vector<MeshReference> references;   ///< one per element count, ascending
+  std::vector<double> reference_tip;       ///< R_∞ on the grid, m
+  bool extrapolated = false;               ///< R_∞ is the Richardson value (else the finest R_n)
+  double mesh_order = 0.0;                 ///< p used (estimated or given; 0 when not extrapolated)
+  bool mesh_order_estimated = false;
+  double first_period = 0.0;               ///< T_1 that scales the steps, s
+  std::vector<Row> rows;                   ///< in the order method, elements, tolerance (coarse first)
+  bool reference_failed = false;           ///< a reference run did not complete (no rows then)
+  std::string message;                     ///< why, when reference_failed
+};
+
+/// Progress of a study: called before each run (index from 0, of total).
+struct StudyProgress {
+  int index = 0;
+  int total = 0;
+  std::string_view what;   ///< e.g. "reference, 8 elements" or "newmark-error, 4 elements, 1e-06"
+};
+using ProgressSink = std::function<void(const StudyProgress&)>;
+
+/// Pre-conditions of a spec (InvalidArgument naming the field, its value and the range).
+void check_spec(const StudySpec& spec);
+
+/// The spec's model with its region refined to n elements. Pre: one protruding region, no
+/// explicit nodes, n ≥ 1 (InvalidArgument).
+[[nodiscard]] db::ModelSpec with_elements(const db::ModelSpec& spec, int n);
+
+/// The tolerances of a method in a study (descending accuracy cost: coarse first).
+/// constant: Δt = T_1 / (16·2^k); jerk: J_cr·10^(2−k); error: 10^(−3−k), k = 0 … tolerances−1.
+[[nodiscard]] std::vector<double> tolerances(const StudySpec& spec, Method method,
+                                             double first_period);
+
+/// The integrator options of one run of the study.
+[[nodiscard]] integ::Options run_options(const StudySpec& spec, Method method, double tolerance);
+
+/// Runs the study. Pre: check_spec. A failing study run is a row with its status (error NaN);
+/// a failing reference run ends the study with reference_failed.
+[[nodiscard]] StudyResult run_study(const StudySpec& spec, const ProgressSink& progress = {});
+
+/// Samples a tip history onto a grid by cubic Hermite interpolation from (t, y, ẏ) at the
+/// accepted steps: feed every accepted state in time order, read the samples at the end.
+class HermiteSampler {
+public:
+  /// Pre: grid ascending, not empty.
+  explicit HermiteSampler(std::vector<double> grid);
+  /// The state (t, y, ẏ) after an accepted step (or the initial state).
+  void add(double t, double y, double v);
+  /// The samples so far (NaN where the history did not reach the grid time).
+  [[nodiscard]] const std::vector<double>& samples() const noexcept { return samples_; }
+
+private:
+  std::vector<double> grid_;
+  std::vector<double> samples_;
+  std::size_t next_ = 0;
+  bool started_ = false;
+  double t0_ = 0.0;
+  double y0_ = 0.0;
+  double v0_ = 0.0;
+};
+
+/// max_k |a_k − b_k| (NaN if any term is NaN). Pre: equal sizes.
+[[nodiscard]] double max_difference(std::span<const double> a, std::span<const double> b);
+
+/// The observed order p from three solutions on meshes with ratio r:
+/// p = log(‖R_1 − R_2‖ / ‖R_2 − R_3‖) / log r (max norms). NaN when ‖R_2 − R_3‖ = 0.
+[[nodiscard]] double observed_order(std::span<const double> coarse, std::span<const double> mid,
+                                    std::span<const double> fine, double ratio);
+
+/// At equal time error: the steps of method `faster` interpolated (log–log in steps against
+/// time_error along its tolerance sequence) at the time error of the `baseline` row with the
+/// given tolerance, on n elements, divided by that row's steps. NaN when the baseline row
+/// is missing or its error lies outside the other method's range.
+[[nodiscard]] double equal_accuracy_step_ratio(const StudyResult& result, int elements,
+                                               Method faster, Method baseline,
+                                               double baseline_tolerance);
+
+/// The CSV columns: the contract's (method, elements, tolerance, steps, cpu_seconds, error)
+/// first, then time_error, mesh_error, reference, mesh_order, tolerance_kind, rejected,
+/// repeats, dt_min, dt_max, estimated_error, reference_uncertainty, status.
+[[nodiscard]] std::vector<std::string> csv_columns();
+
+/// Writes the rows as CSV (output module's CsvWriter) to out.
+void write_csv(const StudyResult& result, std::ostream& out);
+
+}  // namespace flexb::wp

@@ -1,0 +1,178 @@
+// Tests of `flexb accuracy` (src/flexb/cmd_accuracy.cpp): the real binary on a short copy of
+// the shipped scene scenes/ch4-yuh-young-tc1.toml (0.1 s instead of 1.4 s, 2 and 4 elements:
+// seconds in the coverage and ASan builds).
+#include "flexb_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using flexb::testing::run_flexb;
+using flexb::testing::slurp;
+
+namespace {
+
+fs::path work_dir(const std::string& name) {
+  const fs::path d = fs::path(FLEXB_BINARY_DIR) / "accuracy-test" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// The shipped scene with its end time shortened to 0.1 s.
+fs::path short_scene(const fs::path& dir) {
+  const std::string text =
+      slurp(fs::path(FLEXB_SOURCE_DIR) / "scenes" / "ch4-yuh-young-tc1.toml");
+  const std::string shortened = std::regex_replace(text, std::regex("\nend = 1\\.4"), "\nend = 0.1");
+  EXPECT_NE(shortened, text) << "the scene's end time moved: update this test";
+  const fs::path p = dir / "tc1-short.toml";
+  std::ofstream(p) << shortened;
+  return p;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  std::string c;
+  while (std::getline(s, c, ',')) {
+    cells.push_back(c);
+  }
+  return cells;
+}
+
+bool have_matplotlib() {
+  // The interpreter the plotter uses (FLEXB_PYTHON or the configured one); /usr/bin/python3 is
+  // the configure-time fallback (src/output/CMakeLists.txt).
+  return std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
+}
+
+}  // namespace
+
+// @req R-ACC-2 R-ACC-1
+// The study on 2 and 4 elements: work-precision.csv with the contract's columns first, ≥ 5
+// tolerances per method and element count for each of the five methods, a summary JSON, and
+// the plot when matplotlib is present; exit 0.
+TEST(FlexbAccuracy, WritesTheCsvTheSummaryAndThePlot) {
+  const fs::path dir = work_dir("study");
+  const fs::path scene = short_scene(dir);
+  const fs::path out = dir / "out";
+  const auto r = run_flexb({"accuracy", scene.string(), "--out", out.string(), "--elements", "2,4",
+                            "--tolerances", "5", "--min-cpu", "0", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("work-precision study"), std::string::npos) << r.out;
+  std::ifstream csv(out / "work-precision.csv");
+  std::string header;
+  std::getline(csv, header);
+  const std::vector<std::string> columns = split(header);
+  const std::vector<std::string> contract{"method", "elements", "tolerance",
+                                          "steps",  "cpu_seconds", "error"};
+  ASSERT_GE(columns.size(), contract.size());
+  EXPECT_TRUE(std::equal(contract.begin(), contract.end(), columns.begin())) << header;
+  for (const char* extra : {"time_error", "mesh_error", "reference"}) {
+    EXPECT_NE(std::find(columns.begin(), columns.end(), extra), columns.end()) << extra;
+  }
+  std::map<std::string, int> per_curve;
+  std::string line;
+  while (std::getline(csv, line)) {
+    const auto cells = split(line);
+    ASSERT_EQ(cells.size(), columns.size()) << line;
+    ++per_curve[cells[0] + "/" + cells[1]];
+    EXPECT_GT(std::stod(cells[5]), 0.0) << line;  // a positive total error
+  }
+  EXPECT_EQ(per_curve.size(), 5U * 2U);
+  for (const auto& [curve, n] : per_curve) {
+    EXPECT_GE(n, 5) << curve;
+  }
+  const std::string summary = slurp(out / "work-precision.json");
+  EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"time_references\""), std::string::npos);
+  EXPECT_NE(summary.find("\"error_over_jerk_steps\""), std::string::npos);
+  if (have_matplotlib()) {
+    EXPECT_TRUE(fs::exists(out / "work-precision.png")) << r.err;
+    EXPECT_GT(fs::file_size(out / "work-precision.png"), 1000U);
+  }
+  // Nothing left under a temporary name.
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+}
+
+// @req R-ACC-2
+// --methods restricts the study; --no-plot draws nothing; --plot=FILE puts the plot there.
+TEST(FlexbAccuracy, MethodsAndPlotOptions) {
+  const fs::path dir = work_dir("options");
+  const fs::path scene = short_scene(dir);
+  const auto r = run_flexb({"accuracy", scene.string(), "--out", (dir / "a").string(),
+                            "--elements", "2", "--methods", "newmark-constant,galpha-error",
+                            "--min-cpu", "0", "--no-plot", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = slurp(dir / "a" / "work-precision.csv");
+  EXPECT_NE(csv.find("\ngalpha-error,2,"), std::string::npos);
+  EXPECT_EQ(csv.find("newmark-jerk"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "a" / "work-precision.png"));
+  if (have_matplotlib()) {
+    const auto p = run_flexb({"accuracy", scene.string(), "--out", (dir / "b").string(),
+                              "--elements", "2", "--methods", "newmark-error", "--min-cpu", "0",
+                              "--plot=" + (dir / "wp.png").string(), "--quiet"});
+    ASSERT_EQ(p.status, 0) << p.err;
+    EXPECT_TRUE(fs::exists(dir / "wp.png")) << p.err;
+  }
+}
+
+// @req R-ACC-2
+// Bad arguments and scenes the study cannot measure are bad input: exit 2 with a message
+// naming the option or the scene key; nothing is written.
+TEST(FlexbAccuracy, BadArgumentsExitTwo) {
+  const fs::path dir = work_dir("bad");
+  const fs::path scene = short_scene(dir);
+  const fs::path out = dir / "out";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"accuracy", scene.string()}, "--out"},
+      {{"accuracy", scene.string(), "--out", out.string(), "--methods", "euler"}, "--methods"},
+      {{"accuracy", scene.string(), "--out", out.string(), "--elements", "0"}, "--elements"},
+      {{"accuracy", scene.string(), "--out", out.string(), "--elements", "4,2"}, "elements[1]"},
+      {{"accuracy", scene.string(), "--out", out.string(), "--tolerances", "3"}, "--tolerances"},
+      {{"accuracy", scene.string(), "--out", out.string(), "--rho-inf", "2"}, "--rho-inf"},
+      {{"accuracy", (dir / "missing.toml").string(), "--out", out.string()}, "missing.toml"},
+  };
+  for (const auto& [args, fragment] : cases) {
+    const auto r = run_flexb(args);
+    EXPECT_EQ(r.status, 2) << args.back() << ": " << r.err;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+  }
+  // Scenes without a measurable tip deflection.
+  const std::string text = slurp(scene);
+  const auto write = [&](const std::string& name, const std::string& from, const std::string& to) {
+    const fs::path p = dir / name;
+    std::ofstream(p) << std::regex_replace(text, std::regex(from), to);
+    return p.string();
+  };
+  const auto at_rest = run_flexb({"accuracy", write("rest.toml", "tip_deflection = 0.024",
+                                                    "tip_deflection = 0.0"),
+                                  "--out", out.string()});
+  EXPECT_EQ(at_rest.status, 2);
+  EXPECT_NE(at_rest.err.find("initial.tip_deflection"), std::string::npos) << at_rest.err;
+  const auto pinned = run_flexb({"accuracy", write("pinned.toml", "\\[initial\\]",
+                                                   "[tip]\nsupport = \"pinned\"\n\n[initial]"),
+                                 "--out", out.string()});
+  EXPECT_EQ(pinned.status, 2);
+  EXPECT_NE(pinned.err.find("tip.support"), std::string::npos) << pinned.err;
+  const auto no_time = run_flexb({"accuracy", write("notime.toml", "\\[time\\][\\s\\S]*", ""), "--out",
+                                  out.string()});
+  EXPECT_EQ(no_time.status, 2);
+  EXPECT_NE(no_time.err.find("time"), std::string::npos) << no_time.err;
+  const auto pipe = run_flexb({"accuracy", (fs::path(FLEXB_SOURCE_DIR) / "scenes" / "example-pipe.toml").string(),
+                               "--out", out.string()});
+  EXPECT_EQ(pipe.status, 2);
+  EXPECT_NE(pipe.err.find("pipe"), std::string::npos) << pipe.err;
+  EXPECT_FALSE(fs::exists(out / "work-precision.csv"));
+}

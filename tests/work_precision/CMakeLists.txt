@@ -1,0 +1,2 @@
+flexb_test(NAME test_work_precision SOURCES test_work_precision.cpp
+           USES work_precision verification_catalogue kinematic_parameters data_base contracts)

@@ -1,0 +1,355 @@
+// Driver test of the work-precision module (interfaces/work_precision.md, test plan).
+//
+// The scene: Yuh–Young test case 1 (L = 0.525 − 0.1145 t, root force, Yuh–Young's damping,
+// 0.024 m tip-load shape released at rest), shortened to 0.2 s (about one period) so that the coverage and
+// ASan builds run it in seconds; 2 and 4 elements for the study, 2, 4, 8 for the mesh order.
+#include "work_precision/work_precision.hpp"
+
+#include "contracts/contracts.hpp"
+#include "data_base/data_base.hpp"
+#include "flexb_test_support.hpp"
+#include "kinematic_parameters/kinematic_parameters.hpp"
+#include "verification_catalogue/beam_runs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace wp = flexb::wp;
+namespace db = flexb::db;
+using flexb::testing::near;
+
+namespace {
+
+/// Test case 1's model (4 elements; the study replaces the count).
+wp::StudySpec tc1(const double t_end, std::vector<int> elements) {
+  wp::StudySpec s;
+  s.model = db::protruding_beam_spec(4, flexb::verify::kYuhYoungRhoA, flexb::verify::kYuhYoungEI);
+  s.model.profile = flexb::kin::polynomial(0.525, -0.1145, 0.0);
+  s.model.cause = db::Cause::root_force;
+  s.model.damping.kind = db::DampingKind::yuh_young;
+  s.model.effects = db::implied_effects(s.model);
+  s.initial = [](const db::Model& m) {
+    return flexb::verify::tip_load_shape(m, m.axial_state(0.0).L, 0.024);
+  };
+  s.t_end = t_end;
+  s.elements = std::move(elements);
+  s.tolerances = 5;
+  return s;
+}
+
+std::vector<const wp::Row*> rows_of(const wp::StudyResult& r, const wp::Method m, const int n) {
+  std::vector<const wp::Row*> out;
+  for (const wp::Row& row : r.rows) {
+    if (row.method == m && row.elements == n) {
+      out.push_back(&row);
+    }
+  }
+  return out;
+}
+
+/// One study shared by the tests of this file (the expensive part, computed once).
+const wp::StudyResult& study_2_4() {
+  static const wp::StudyResult r = wp::run_study(tc1(0.2, {2, 4}));
+  return r;
+}
+
+}  // namespace
+
+// @req R-ACC-1 R-ACC-3
+// The study of 2 and 4 elements: every method at 5 tolerances on each mesh; the time error
+// falls monotonically as the tolerance is tightened (each method's step shrinks by a factor
+// 2 (constant), 10^(1/3) (jerk and error controls) per tolerance, far more than the noise of
+// the error measure); the reference's own estimated error is below 5 % of every time error
+// (so that it cannot distort a measured error by more than that).
+TEST(WorkPrecision, StudyOfTwoMeshesErrorsFallWithTolerance) {
+  const wp::StudyResult& r = study_2_4();
+  ASSERT_FALSE(r.reference_failed) << r.message;
+  EXPECT_EQ(r.rows.size(), 5U * 2U * 5U);
+  EXPECT_EQ(r.grid.size(), 1001U);
+  EXPECT_FALSE(r.extrapolated) << "two meshes: no order to estimate, the finest is the reference";
+  ASSERT_EQ(r.references.size(), 2U);
+  EXPECT_EQ(r.references[1].mesh_error, 0.0);
+  EXPECT_GT(r.references[0].mesh_error, 0.0);
+  double finest_time_error = HUGE_VAL;
+  for (const wp::Method m : wp::all_methods()) {
+    for (const int n : {2, 4}) {
+      const auto rows = rows_of(r, m, n);
+      ASSERT_EQ(rows.size(), 5U) << wp::to_string(m) << ", " << n;
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        EXPECT_EQ(rows[k]->status, flexb::integ::Status::completed);
+        EXPECT_GT(rows[k]->steps, 0);
+        EXPECT_GE(rows[k]->cpu_seconds, 0.0);
+        // Triangle inequality: |y − R_∞| ≤ |y − R_n| + |R_n − R_∞| pointwise, so also in max.
+        EXPECT_LE(rows[k]->error, rows[k]->time_error + rows[k]->mesh_error + 1e-15);
+        finest_time_error = std::min(finest_time_error, rows[k]->time_error);
+        if (k > 0) {
+          EXPECT_LT(rows[k]->time_error, rows[k - 1]->time_error)
+              << wp::to_string(m) << ", " << n << " elements, tolerance " << rows[k]->tolerance;
+          EXPECT_GT(rows[k]->steps, rows[k - 1]->steps);
+        }
+      }
+    }
+  }
+  for (const wp::MeshReference& ref : r.references) {
+    EXPECT_LT(ref.uncertainty, 0.05 * finest_time_error) << ref.elements << " elements";
+  }
+}
+
+// @req R-ACC-1 R-ACC-3
+// Newmark's order: the time error of the constant step falls as Δt² (average acceleration is
+// second order, R-INT-1). The two finest steps (T_1/128, T_1/256: in the asymptotic range,
+// ω_1Δt ≤ 0.05) must give an observed order in [1.9, 2.1] (the MFEM rule p − 0.1, and no
+// super-convergence either: a reference polluted by the study's own error would raise it).
+TEST(WorkPrecision, NewmarkConstantStepIsSecondOrder) {
+  const wp::StudyResult& r = study_2_4();
+  for (const wp::Method m : {wp::Method::newmark_constant, wp::Method::galpha_constant}) {
+    for (const int n : {2, 4}) {
+      const auto rows = rows_of(r, m, n);
+      ASSERT_EQ(rows.size(), 5U);
+      EXPECT_DOUBLE_EQ(rows[4]->tolerance, 0.5 * rows[3]->tolerance);
+      const double p = flexb::testing::observed_order(rows[3]->time_error, rows[4]->time_error, 2.0);
+      EXPECT_GE(p, 1.9) << wp::to_string(m) << ", " << n << " elements";
+      EXPECT_LE(p, 2.1) << wp::to_string(m) << ", " << n << " elements";
+    }
+  }
+}
+
+// @req R-ACC-3
+// The mesh error and its order. Expected: the Hermite cubic's frequencies converge as h⁴
+// (Strang & Fix: λ_h − λ = O(h^{2(k+1−m)}), k = 3, m = 2), and the tip deflection's error is
+// their phase error, so p → 4 where only the low modes matter. The sudden release of the
+// tip-load shape also excites the high modes (tip amplitudes ∝ j⁻⁴, frequency errors
+// (jh)⁴ ω_j t), whose sum alone converges only as (t h⁴)^{1/2} = h² while undamped; the
+// damping (β_c K: rate ∝ ω_j²) removes them with time. At t = 0.2 s with 2, 4, 8 elements
+// the observed p lies between (3.15 measured; 4.18 on 4, 8, 16 over the full 1.4 s): we require
+// 2.8 ≤ p ≤ 4.5 — below 2.8 the element would have lost an order, above 4.5 the reference
+// would not be converged — and mesh errors falling by ≥ 2^2.8 per halving of h.
+TEST(WorkPrecision, MeshErrorFallsAtTheHermiteOrder) {
+  wp::StudySpec s = tc1(0.2, {2, 4, 8});
+  s.methods = {wp::Method::newmark_constant};
+  const wp::StudyResult r = wp::run_study(s);
+  ASSERT_FALSE(r.reference_failed) << r.message;
+  EXPECT_TRUE(r.extrapolated);
+  EXPECT_TRUE(r.mesh_order_estimated);
+  EXPECT_GE(r.mesh_order, 2.8);
+  EXPECT_LE(r.mesh_order, 4.5);
+  ASSERT_EQ(r.references.size(), 3U);
+  const double factor = std::pow(2.0, 2.8);
+  EXPECT_GT(r.references[0].mesh_error, factor * r.references[1].mesh_error);
+  EXPECT_GT(r.references[1].mesh_error, factor * r.references[2].mesh_error);
+  for (const wp::MeshReference& ref : r.references) {
+    EXPECT_LT(ref.uncertainty, 0.1 * ref.mesh_error) << ref.elements << " elements";
+  }
+  // A given order is used as given (no estimate).
+  s.mesh_order = 4.0;
+  s.elements = {2, 4};
+  const wp::StudyResult given = wp::run_study(s);
+  EXPECT_TRUE(given.extrapolated);
+  EXPECT_FALSE(given.mesh_order_estimated);
+  EXPECT_EQ(given.mesh_order, 4.0);
+  // R_∞ = R_4 + (R_4 − R_2)/15: the mesh error of 4 elements is 1/15 of the R_2 − R_4 distance,
+  // that of 2 elements 16/15 of it (exact identities of the extrapolation, up to round-off).
+  const double d = wp::max_difference(given.references[0].tip, given.references[1].tip);
+  EXPECT_TRUE(near(given.references[1].mesh_error, d / 15.0, flexb::testing::kRoundOff * 1e3));
+  EXPECT_TRUE(near(given.references[0].mesh_error, 16.0 * d / 15.0, flexb::testing::kRoundOff * 1e3));
+}
+
+// @req R-ACC-1
+// The CSV: the contract's columns first, in order, then the separation columns; one row per
+// run; the method names are the stable ones.
+TEST(WorkPrecision, CsvHasTheContractColumns) {
+  const wp::StudyResult& r = study_2_4();
+  std::ostringstream out;
+  wp::write_csv(r, out);
+  std::istringstream in(out.str());
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("method,elements,tolerance,steps,cpu_seconds,error,time_error,mesh_error,"
+                         "reference,",
+                         0),
+            0U)
+      << header;
+  std::set<std::string> methods;
+  std::string line;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    methods.insert(line.substr(0, line.find(',')));
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), std::count(header.begin(), header.end(), ','));
+  }
+  EXPECT_EQ(rows, r.rows.size());
+  EXPECT_EQ(methods, (std::set<std::string>{"newmark-constant", "newmark-jerk", "newmark-error",
+                                            "galpha-constant", "galpha-error"}));
+  EXPECT_EQ(wp::csv_columns().size(), static_cast<std::size_t>(std::count(header.begin(), header.end(), ',') + 1));
+}
+
+// @req R-ACC-3
+// Cubic Hermite interpolation reproduces a cubic exactly (its defining property), so sampling
+// y = t³ − 2t from a few uneven steps gives the exact values at every grid time.
+TEST(WorkPrecision, HermiteSamplerIsExactForCubics) {
+  const auto y = [](const double t) { return t * t * t - 2.0 * t; };
+  const auto v = [](const double t) { return 3.0 * t * t - 2.0; };
+  std::vector<double> grid;
+  for (int k = 0; k <= 20; ++k) {
+    grid.push_back(0.05 * k);
+  }
+  wp::HermiteSampler s(grid);
+  for (const double t : {0.0, 0.13, 0.4, 0.41, 0.77, 1.0}) {
+    s.add(t, y(t), v(t));
+  }
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    EXPECT_TRUE(near(s.samples()[k], y(grid[k]), 0.0, flexb::testing::kRoundOff)) << grid[k];
+  }
+  wp::HermiteSampler partial(grid);
+  partial.add(0.0, 0.0, 0.0);
+  partial.add(0.5, 1.0, 0.0);
+  EXPECT_TRUE(std::isnan(partial.samples().back())) << "not reached: NaN";
+  EXPECT_TRUE(std::isnan(wp::max_difference(partial.samples(), grid)));
+  EXPECT_THROW(wp::HermiteSampler({0.0, 0.0}), flexb::InvalidArgument);
+  EXPECT_THROW(wp::HermiteSampler(std::vector<double>{}), flexb::InvalidArgument);
+}
+
+// @req R-ACC-3
+// The observed order of exact h^p data is p; the equal-accuracy step ratio interpolates
+// log(steps) linearly in log(error) (exact for power laws).
+TEST(WorkPrecision, OrderAndEqualAccuracyRatioOnSyntheticData) {
+  const auto field = [](const double h) {
+    return std::vector<double>{1.0 + 3.0 * std::pow(h, 4), 2.0 - 0.5 * std::pow(h, 4)};
+  };
+  EXPECT_TRUE(near(wp::observed_order(field(0.5), field(0.25), field(0.125), 2.0), 4.0, 1e-9));
+  EXPECT_TRUE(std::isnan(wp::observed_order(field(0.5), field(0.5), field(0.5), 2.0)));
+  EXPECT_THROW((void)wp::observed_order(field(0.5), field(0.25), field(0.125), 1.0),
+               flexb::InvalidArgument);
+  EXPECT_THROW((void)wp::max_difference(field(0.5), std::vector<double>{1.0}),
+               flexb::InvalidArgument);
+
+  wp::StudyResult r;
+  // Baseline: 1000 steps at error 1e-4. Faster method: error = 1e2 · steps⁻² (second order).
+  r.rows.push_back({.method = wp::Method::newmark_jerk, .elements = 4, .tolerance = 1e-5,
+                    .steps = 1000, .time_error = 1e-4});
+  for (const long steps : {100L, 400L, 1600L}) {
+    r.rows.push_back({.method = wp::Method::newmark_error, .elements = 4, .tolerance = 1.0,
+                      .steps = steps, .time_error = 1e2 / std::pow(static_cast<double>(steps), 2)});
+  }
+  // At 1e-4 the faster method needs √(1e2/1e-4) = 1000 steps: ratio 1.
+  EXPECT_TRUE(near(wp::equal_accuracy_step_ratio(r, 4, wp::Method::newmark_error,
+                                                 wp::Method::newmark_jerk, 1e-5),
+                   1.0, 1e-12));
+  EXPECT_TRUE(std::isnan(wp::equal_accuracy_step_ratio(r, 8, wp::Method::newmark_error,
+                                                       wp::Method::newmark_jerk, 1e-5)));
+  r.rows[0].time_error = 1e-9;  // outside the faster method's range
+  EXPECT_TRUE(std::isnan(wp::equal_accuracy_step_ratio(r, 4, wp::Method::newmark_error,
+                                                       wp::Method::newmark_jerk, 1e-5)));
+}
+
+// @req R-ACC-1 R-ACC-3
+// Names, tolerance sequences and run options.
+TEST(WorkPrecision, MethodsTolerancesAndOptions) {
+  for (const wp::Method m : wp::all_methods()) {
+    EXPECT_EQ(wp::method_from_string(wp::to_string(m)), m);
+  }
+  EXPECT_FALSE(wp::method_from_string("euler").has_value());
+  EXPECT_EQ(wp::tolerance_kind(wp::Method::newmark_constant), "dt");
+  EXPECT_EQ(wp::tolerance_kind(wp::Method::newmark_jerk), "J_cr");
+  EXPECT_EQ(wp::tolerance_kind(wp::Method::galpha_error), "relative");
+  const wp::StudySpec s = tc1(0.1, {2});
+  const auto dt = wp::tolerances(s, wp::Method::galpha_constant, 0.16);
+  ASSERT_EQ(dt.size(), 5U);
+  EXPECT_DOUBLE_EQ(dt[0], 0.01);
+  EXPECT_DOUBLE_EQ(dt[4], 0.01 / 16.0);
+  const auto jerk = wp::tolerances(s, wp::Method::newmark_jerk, 0.16);
+  EXPECT_TRUE(near(jerk[2], s.jerk_critical, 1e-15)) << "the scene's J_cr is the middle value";
+  const auto rel = wp::tolerances(s, wp::Method::newmark_error, 0.16);
+  EXPECT_TRUE(near(rel[0], 1e-3, 1e-15));
+  EXPECT_TRUE(near(rel[4], 1e-7, 1e-15));
+
+  const flexb::integ::Options ga = wp::run_options(s, wp::Method::galpha_error, 1e-6);
+  EXPECT_EQ(ga.method, flexb::integ::Method::generalized_alpha);
+  EXPECT_EQ(ga.control, flexb::integ::StepControl::error);
+  EXPECT_EQ(ga.tolerance, 1e-6);
+  EXPECT_EQ(ga.rho_infinity, 0.8);
+  EXPECT_EQ(ga.dt, s.initial_dt);
+  const flexb::integ::Options nc = wp::run_options(s, wp::Method::newmark_constant, 1e-3);
+  EXPECT_EQ(nc.method, flexb::integ::Method::newmark);
+  EXPECT_EQ(nc.control, flexb::integ::StepControl::constant);
+  EXPECT_EQ(nc.dt, 1e-3);
+  const flexb::integ::Options nj = wp::run_options(s, wp::Method::newmark_jerk, 1e-4);
+  EXPECT_EQ(nj.control, flexb::integ::StepControl::jerk);
+  EXPECT_EQ(nj.jerk_critical, 1e-4);
+
+  const db::ModelSpec refined = wp::with_elements(s.model, 16);
+  EXPECT_EQ(refined.regions[0].n_elements, 16);
+  EXPECT_DOUBLE_EQ(refined.regions[0].length_per_L, 1.0 / 16.0);
+}
+
+// @req R-ACC-1
+// Pre-conditions: each field out of range names itself.
+TEST(WorkPrecision, SpecIsCheckedAtTheBoundary) {
+  using flexb::testing::throws_with;
+  const auto bad = [](auto change, const std::string& field) {
+    wp::StudySpec s = tc1(0.1, {2, 4});
+    change(s);
+    return throws_with<flexb::InvalidArgument>([&] { wp::check_spec(s); }, field);
+  };
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.initial = nullptr; }, "initial"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.t_end = 0.0; }, "t_end"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.t_start = NAN; }, "t_start"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.elements = {}; }, "elements.size()"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.elements = {4, 2}; }, "elements[1]"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.elements = {0}; }, "elements[0]"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.methods = {}; }, "methods.size()"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.rho_infinity = 1.5; }, "rho_infinity"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.initial_dt = 0.0; }, "initial_dt"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.jerk_critical = -1.0; }, "jerk_critical"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.tolerances = 4; }, "tolerances"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.output_intervals = 5; }, "output_intervals"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.reference_steps_per_period = 10; },
+                  "reference_steps_per_period"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.mesh_order = -1.0; }, "mesh_order"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.min_cpu_seconds = -1.0; }, "min_cpu_seconds"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.model.profile.reset(); }, "model.profile"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.model.tip = db::TipSupport::pinned; }, "model.tip"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.model.regions.push_back(s.model.regions[0]); },
+                  "spec.regions.size()"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.model.extra_constraints.push_back({1, 0}); },
+                  "spec.regions[0].nodes.size()"));
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>(
+      [] { (void)wp::with_elements(tc1(0.1, {2}).model, 0); }, "n"));
+}
+
+// @req R-ACC-1
+// A failing reference run ends the study with the reason; a failing study run is a row with
+// its status. The initial shape of the wrong size is refused.
+TEST(WorkPrecision, FailuresAreReportedNotThrown) {
+  wp::StudySpec s = tc1(0.05, {2});
+  s.initial = [](const db::Model&) { return flexb::la::Vector(flexb::la::zeros(3)); };
+  EXPECT_THROW((void)wp::run_study(s), flexb::InvalidArgument);
+  s = tc1(0.05, {2});
+  s.initial = [](const db::Model& m) {
+    flexb::la::Vector y = flexb::la::zeros(m.n_dofs());
+    y(0) = NAN;  // integ::integrate refuses non-finite initial states
+    return y;
+  };
+  EXPECT_THROW((void)wp::run_study(s), flexb::InvalidArgument);
+  // Progress: one call per run, references first.
+  s = tc1(0.05, {2});
+  s.methods = {wp::Method::newmark_constant};
+  int calls = 0;
+  std::string first;
+  const wp::StudyResult r = wp::run_study(s, [&](const wp::StudyProgress& p) {
+    if (calls == 0) {
+      first = p.what;
+    }
+    EXPECT_EQ(p.index, calls);
+    EXPECT_EQ(p.total, 1 + 5);
+    ++calls;
+  });
+  EXPECT_EQ(calls, 6);
+  EXPECT_EQ(first, "reference, 2 elements");
+  EXPECT_EQ(r.rows.size(), 5U);
+}
