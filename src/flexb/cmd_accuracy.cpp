@@ -36,7 +36,9 @@ struct AccuracyOptions {
   AnalysisOptions analysis;
 };
 
-/// The scene's initial deflection on a model of any element count (Ẏ = 0).
+/// The scene's initial deflection on a model of any element count (Ẏ = 0): the static tip-load
+/// shape scaled to initial.tip_deflection, or the first similarity mode S_1 of that model with
+/// its largest nodal component 1 (as the verification catalogue scales it, Sec. 4.1.4).
 wp::InitialShape initial_shape(const scene::Scene& s) {
   const double scale = s.initial.tip_deflection;
   const double t_start = s.derived.t_start;
@@ -44,7 +46,7 @@ wp::InitialShape initial_shape(const scene::Scene& s) {
     const double rho_A = s.beam->rho_A;
     const double EI = s.beam->EI;
     return [=](const db::Model& model) {
-      return la::Vector(scale * verify::first_similarity_pair(model.n_elements(), rho_A, EI).S);
+      return verify::first_similarity_pair(model.n_elements(), rho_A, EI).S;
     };
   }
   return [=](const db::Model& model) {
@@ -63,7 +65,7 @@ wp::StudySpec study_spec(const scene::Scene& s, const AccuracyOptions& o) {
     throw s.error("tip.support", scene::to_string(s.tip.support),
                   "\"free\" (the study measures the tip deflection)");
   }
-  if (s.initial.tip_deflection == 0.0) {
+  if (s.initial.shape == scene::InitialShape::tip_deflection && s.initial.tip_deflection == 0.0) {
     throw s.error("initial.tip_deflection", "0",
                   "a non-zero initial deflection (a beam at rest stays at rest: no error to "
                   "measure)");
@@ -101,7 +103,7 @@ out::Json summary_json(const scene::Scene& s, const wp::StudySpec& spec,
   j.set("effects", out::Json::strings(s.effects.names()));
   j.set("status", r.reference_failed ? "reference failed: " + r.message : std::string("completed"));
   j.set("t_start", spec.t_start).set("t_end", spec.t_end);
-  j.set("first_period_s", r.first_period);
+  j.set("time_scale_s", r.time_scale);
   j.set("output_points", static_cast<std::int64_t>(r.grid.size()));
   j.set("rho_infinity", spec.rho_infinity);
   out::Json refs = out::Json::Array{};
@@ -214,7 +216,7 @@ Registration register_accuracy(CLI::App& app) {
   cmd->add_option("--tolerances", opts->tolerances, "Tolerances per method (default 6, >= 5)")
       ->check(CLI::Range(5, 30));
   cmd->add_option("--reference-steps", opts->reference_steps,
-                  "Steps per first period of the fine time reference (default 4096, >= 64)")
+                  "Steps of the finest time reference per time scale min(T_1, L/|dL/dt|) (default 4096, >= 64)")
       ->check(CLI::Range(64, 1 << 20));
   cmd->add_option("--min-cpu", opts->min_cpu,
                   "Repeat each run until it has taken this much CPU time, s (default 0.02)")

@@ -38,24 +38,29 @@ std::string short_number(const double x) {
   return b.data();
 }
 
-/// The shortest first natural period over the run (finest mesh): T_1 = 2π / max ω_1(L(t)),
-/// L sampled at 65 equally spaced instants (the profiles are smooth; the period only scales
-/// the step sequences).
-double first_period(const StudySpec& spec) {
+/// The time scale of the run, T = min(T_1, L/|L̇|) over 65 equally spaced instants: T_1 =
+/// 2π/ω_1(L(t)) the first natural period of the stationary beam (finest mesh), L/|L̇| the time
+/// in which the length changes by itself (short at the start of a parabolic extrusion). It only
+/// scales the step sequences and the reference's step.
+double time_scale(const StudySpec& spec) {
   const db::Model model(with_elements(spec.model, spec.elements.back()));
   double omega = 0.0;
+  double scale = HUGE_VAL;
   constexpr int kSamples = 64;
   for (int i = 0; i <= kSamples; ++i) {
     const double t = spec.t_start + (spec.t_end - spec.t_start) * i / kSamples;
-    const double L = model.axial_state(t).L;
-    const dyn::ModalResult m = dyn::natural_frequencies(model, L);
+    const db::AxialState a = model.axial_state(t);
+    const dyn::ModalResult m = dyn::natural_frequencies(model, a.L);
     if (m.status == la::Status::success && m.omega.size() > 0) {
       omega = std::max(omega, m.omega(0));
+    }
+    if (a.L_dot != 0.0) {
+      scale = std::min(scale, a.L / std::abs(a.L_dot));
     }
   }
   require(omega > 0.0, "wp::run_study", "first natural frequency", omega,
           "a stationary beam with a positive first natural frequency somewhere in the run");
-  return 2.0 * std::numbers::pi / omega;
+  return std::min(2.0 * std::numbers::pi / omega, scale);
 }
 
 /// One integration sampled at the grid; summary of the (last) run.
@@ -152,6 +157,8 @@ void check_spec(const StudySpec& spec) {
           spec.jerk_critical, "a finite J_cr > 0 m");
   require(spec.tolerances >= 5, where, "tolerances", spec.tolerances,
           "at least 5 tolerances per method (R-ACC-1)");
+  require(std::abs(spec.tolerance_offset) <= 10, where, "tolerance_offset", spec.tolerance_offset,
+          "an integer in [-10, 10]");
   require(spec.output_intervals >= 10, where, "output_intervals", spec.output_intervals,
           "at least 10 output intervals");
   require(spec.reference_steps_per_period >= 64, where, "reference_steps_per_period",
@@ -181,11 +188,11 @@ db::ModelSpec with_elements(const db::ModelSpec& spec, const int n) {
 }
 
 std::vector<double> tolerances(const StudySpec& spec, const Method method,
-                               const double first_period_s) {
+                               const double time_scale_s) {
   std::vector<double> t;
-  for (int k = 0; k < spec.tolerances; ++k) {
+  for (int k = spec.tolerance_offset; k < spec.tolerance_offset + spec.tolerances; ++k) {
     if (is_constant(method)) {
-      t.push_back(first_period_s / (16.0 * std::pow(2.0, k)));
+      t.push_back(time_scale_s / (16.0 * std::pow(2.0, k)));
     } else if (method == Method::newmark_jerk) {
       t.push_back(spec.jerk_critical * std::pow(10.0, 2 - k));
     } else {
@@ -292,13 +299,13 @@ StudyResult run_study(const StudySpec& spec, const ProgressSink& progress) {
                               ? spec.t_end
                               : spec.t_start + span * k / spec.output_intervals);
   }
-  result.first_period = first_period(spec);
+  result.time_scale = time_scale(spec);
 
   const auto n_meshes = static_cast<int>(spec.elements.size());
   int total = n_meshes;
   std::vector<std::vector<double>> tols;
   for (const Method m : spec.methods) {
-    tols.push_back(tolerances(spec, m, result.first_period));
+    tols.push_back(tolerances(spec, m, result.time_scale));
     total += n_meshes * spec.tolerances;
   }
   int index = 0;
@@ -313,7 +320,7 @@ StudyResult run_study(const StudySpec& spec, const ProgressSink& progress) {
   //    and span/4N; R_n = Richardson of the two finer runs with the method's order 2; its
   //    uncertainty = max |R(2N, 4N) − R(N, 2N)|, the estimated error of the coarser
   //    extrapolation (an upper estimate of the finer one's, whose error is O(Δt³)).
-  const double steps_per_second = spec.reference_steps_per_period / result.first_period;
+  const double steps_per_second = spec.reference_steps_per_period / result.time_scale;
   const long n_base = std::max(16L, static_cast<long>(std::ceil(0.25 * steps_per_second * span)));
   std::vector<dyn::BeamSystem> systems;
   std::vector<la::Vector> initial;

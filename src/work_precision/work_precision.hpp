@@ -64,9 +64,12 @@ struct StudySpec {
   double initial_dt = 1e-6;          ///< first step of the adaptive controls, > 0
   double jerk_critical = 1e-5;       ///< J_cr at the centre of the jerk sequence (the scene's), > 0
   int tolerances = 6;                ///< tolerances per method, ≥ 5 (R-ACC-1)
+  /// First index k0 of the tolerance sequences (see tolerances()): negative starts coarser,
+  /// positive finer; |k0| ≤ 10.
+  int tolerance_offset = 0;
   int output_intervals = 1000;       ///< common output grid: this many equal intervals, ≥ 10
-  /// Constant steps of the time reference's finest run per period T_1 (the shortest first
-  /// natural period over the run); ≥ 64. The two coarser runs take 1/2 and 1/4 as many.
+  /// Constant steps of the time reference's finest run per time scale T = min(T_1, L/|L̇|)
+  /// over the run (T_1 the first natural period); ≥ 64. The two coarser runs take 1/2 and 1/4 as many.
   int reference_steps_per_period = 4096;
   /// Mesh order p for the extrapolation in the element count; 0: estimated from the three
   /// finest meshes (needs ≥ 3 meshes with a common ratio; else the finest mesh is the
@@ -115,7 +118,7 @@ struct StudyResult {
   bool extrapolated = false;               ///< R_∞ is the Richardson value (else the finest R_n)
   double mesh_order = 0.0;                 ///< p used (estimated or given; 0 when not extrapolated)
   bool mesh_order_estimated = false;
-  double first_period = 0.0;               ///< T_1 that scales the steps, s
+  double time_scale = 0.0;                 ///< T = min(T_1, L/|L̇|) that scales the steps, s
   std::vector<Row> rows;                   ///< in the order method, elements, tolerance (coarse first)
   bool reference_failed = false;           ///< a reference run did not complete (no rows then)
   std::string message;                     ///< why, when reference_failed
@@ -137,9 +140,10 @@ void check_spec(const StudySpec& spec);
 [[nodiscard]] db::ModelSpec with_elements(const db::ModelSpec& spec, int n);
 
 /// The tolerances of a method in a study (descending accuracy cost: coarse first).
-/// constant: Δt = T_1 / (16·2^k); jerk: J_cr·10^(2−k); error: 10^(−3−k), k = 0 … tolerances−1.
+/// constant: Δt = T / (16·2^k); jerk: J_cr·10^(2−k); error: 10^(−3−k),
+/// k = k0 … k0 + tolerances − 1 (k0 = tolerance_offset).
 [[nodiscard]] std::vector<double> tolerances(const StudySpec& spec, Method method,
-                                             double first_period);
+                                             double time_scale);
 
 /// The integrator options of one run of the study.
 [[nodiscard]] integ::Options run_options(const StudySpec& spec, Method method, double tolerance);

@@ -22,19 +22,22 @@ using flexb::testing::slurp;
 namespace {
 
 fs::path work_dir(const std::string& name) {
-  const fs::path d = fs::path(FLEXB_BINARY_DIR) / "accuracy-test" / name;
+  fs::path d = fs::path(FLEXB_BINARY_DIR) / "accuracy-test" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
-/// The shipped scene with its end time shortened to 0.1 s.
+/// The shipped scene with its end time shortened to 0.02 s and without its damping (an
+/// eigen-solve per step): the instrumented builds run it in seconds.
 fs::path short_scene(const fs::path& dir) {
   const std::string text =
       slurp(fs::path(FLEXB_SOURCE_DIR) / "scenes" / "ch4-yuh-young-tc1.toml");
-  const std::string shortened = std::regex_replace(text, std::regex("\nend = 1\\.4"), "\nend = 0.1");
+  const std::string shortened = std::regex_replace(
+      std::regex_replace(text, std::regex("\nend = 1\\.4"), "\nend = 0.02"),
+      std::regex("\\[damping\\]\nmodel = \"yuh-young\""), "");
   EXPECT_NE(shortened, text) << "the scene's end time moved: update this test";
-  const fs::path p = dir / "tc1-short.toml";
+  fs::path p = dir / "tc1-short.toml";
   std::ofstream(p) << shortened;
   return p;
 }
@@ -58,15 +61,15 @@ bool have_matplotlib() {
 }  // namespace
 
 // @req R-ACC-2 R-ACC-1
-// The study on 2 and 4 elements: work-precision.csv with the contract's columns first, ≥ 5
+// The study on 2 elements: work-precision.csv with the contract's columns first, ≥ 5
 // tolerances per method and element count for each of the five methods, a summary JSON, and
 // the plot when matplotlib is present; exit 0.
 TEST(FlexbAccuracy, WritesTheCsvTheSummaryAndThePlot) {
   const fs::path dir = work_dir("study");
   const fs::path scene = short_scene(dir);
   const fs::path out = dir / "out";
-  const auto r = run_flexb({"accuracy", scene.string(), "--out", out.string(), "--elements", "2,4",
-                            "--tolerances", "5", "--min-cpu", "0", "--quiet"});
+  const auto r = run_flexb({"accuracy", scene.string(), "--out", out.string(), "--elements", "2",
+                            "--tolerances", "5", "--reference-steps", "256", "--min-cpu", "0", "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("work-precision study"), std::string::npos) << r.out;
   std::ifstream csv(out / "work-precision.csv");
@@ -88,7 +91,7 @@ TEST(FlexbAccuracy, WritesTheCsvTheSummaryAndThePlot) {
     ++per_curve[cells[0] + "/" + cells[1]];
     EXPECT_GT(std::stod(cells[5]), 0.0) << line;  // a positive total error
   }
-  EXPECT_EQ(per_curve.size(), 5U * 2U);
+  EXPECT_EQ(per_curve.size(), 5U);
   for (const auto& [curve, n] : per_curve) {
     EXPECT_GE(n, 5) << curve;
   }
@@ -113,7 +116,7 @@ TEST(FlexbAccuracy, MethodsAndPlotOptions) {
   const fs::path scene = short_scene(dir);
   const auto r = run_flexb({"accuracy", scene.string(), "--out", (dir / "a").string(),
                             "--elements", "2", "--methods", "newmark-constant,galpha-error",
-                            "--min-cpu", "0", "--no-plot", "--quiet"});
+                            "--reference-steps", "256", "--min-cpu", "0", "--no-plot", "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = slurp(dir / "a" / "work-precision.csv");
   EXPECT_NE(csv.find("\ngalpha-error,2,"), std::string::npos);
@@ -122,6 +125,7 @@ TEST(FlexbAccuracy, MethodsAndPlotOptions) {
   if (have_matplotlib()) {
     const auto p = run_flexb({"accuracy", scene.string(), "--out", (dir / "b").string(),
                               "--elements", "2", "--methods", "newmark-error", "--min-cpu", "0",
+                              "--reference-steps", "256",
                               "--plot=" + (dir / "wp.png").string(), "--quiet"});
     ASSERT_EQ(p.status, 0) << p.err;
     EXPECT_TRUE(fs::exists(dir / "wp.png")) << p.err;
@@ -166,7 +170,7 @@ TEST(FlexbAccuracy, BadArgumentsExitTwo) {
                                  "--out", out.string()});
   EXPECT_EQ(pinned.status, 2);
   EXPECT_NE(pinned.err.find("tip.support"), std::string::npos) << pinned.err;
-  const auto no_time = run_flexb({"accuracy", write("notime.toml", "\\[time\\][\\s\\S]*", ""), "--out",
+  const auto no_time = run_flexb({"accuracy", write("notime.toml", R"(\[time\][\s\S]*)", ""), "--out",
                                   out.string()});
   EXPECT_EQ(no_time.status, 2);
   EXPECT_NE(no_time.err.find("time"), std::string::npos) << no_time.err;
@@ -175,4 +179,24 @@ TEST(FlexbAccuracy, BadArgumentsExitTwo) {
   EXPECT_EQ(pipe.status, 2);
   EXPECT_NE(pipe.err.find("pipe"), std::string::npos) << pipe.err;
   EXPECT_FALSE(fs::exists(out / "work-precision.csv"));
+}
+
+// @req R-ACC-2
+// A scene that starts on the first similarity mode (scenes/ch4-similarity-n4.toml, cut to
+// 0.1 s): each mesh starts from its own S_1 (largest nodal component 1), no tip_deflection key.
+TEST(FlexbAccuracy, SimilarityInitialShape) {
+  const fs::path dir = work_dir("similarity");
+  const std::string text = slurp(fs::path(FLEXB_SOURCE_DIR) / "scenes" / "ch4-similarity-n4.toml");
+  const std::string shortened =
+      std::regex_replace(text, std::regex("\nend = [0-9.]+"), "\nend = 0.1685563");
+  ASSERT_NE(shortened, text);
+  const fs::path scene = dir / "similarity-short.toml";
+  std::ofstream(scene) << shortened;
+  const auto r = run_flexb({"accuracy", scene.string(), "--out", (dir / "out").string(),
+                            "--elements", "2,4", "--methods", "newmark-constant", "--tolerances",
+                            "5", "--reference-steps", "256", "--min-cpu", "0", "--no-plot",
+                            "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = slurp(dir / "out" / "work-precision.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5) << csv;
 }

@@ -7,6 +7,7 @@
 
 #include "contracts/contracts.hpp"
 #include "data_base/data_base.hpp"
+#include "dynamic_equations/beam_system.hpp"
 #include "flexb_test_support.hpp"
 #include "kinematic_parameters/kinematic_parameters.hpp"
 #include "verification_catalogue/beam_runs.hpp"
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -25,20 +27,40 @@ using flexb::testing::near;
 
 namespace {
 
-/// Test case 1's model (4 elements; the study replaces the count).
+/// Test case 1's beam and profile, undamped, started from the first natural mode of each mesh
+/// at L(0) (scaled to a 0.024 m tip deflection, at rest). The mode excites (almost) only the
+/// low modes, which the reference resolves: the convergence is clean at small cost, without
+/// the eigen-solve per step that damping needs. (Released from the tip-load shape, the undamped
+/// beam rings in its high modes, which neither the reference nor h⁴ resolve: see the MIS.)
 wp::StudySpec tc1(const double t_end, std::vector<int> elements) {
   wp::StudySpec s;
   s.model = db::protruding_beam_spec(4, flexb::verify::kYuhYoungRhoA, flexb::verify::kYuhYoungEI);
   s.model.profile = flexb::kin::polynomial(0.525, -0.1145, 0.0);
   s.model.cause = db::Cause::root_force;
+  s.model.effects = db::implied_effects(s.model);
+  s.reference_steps_per_period = 1024;  // the reference's uncertainty is checked where it matters
+  s.initial = [](const db::Model& m) {
+    const flexb::dyn::ModalResult modes = flexb::dyn::natural_frequencies(m, m.axial_state(0.0).L);
+    const flexb::la::Vector phi = modes.modes.col(0);
+    const flexb::la::Index tip = m.free_dof(m.node_dof(m.tip_node(), 0));
+    return flexb::la::Vector((0.024 / phi(tip)) * phi);
+  };
+  s.t_end = t_end;
+  s.elements = std::move(elements);
+  s.tolerances = 5;
+  return s;
+}
+
+/// Test case 1 as the thesis ran it: Yuh–Young's damping, released from the tip-load shape.
+/// The damping (β_c K) removes the high modes the release excites, so that the time error is
+/// in the asymptotic range; it costs an eigen-solve per step (ω_1, ω_2 at each L).
+wp::StudySpec tc1_damped(const double t_end, std::vector<int> elements) {
+  wp::StudySpec s = tc1(t_end, std::move(elements));
   s.model.damping.kind = db::DampingKind::yuh_young;
   s.model.effects = db::implied_effects(s.model);
   s.initial = [](const db::Model& m) {
     return flexb::verify::tip_load_shape(m, m.axial_state(0.0).L, 0.024);
   };
-  s.t_end = t_end;
-  s.elements = std::move(elements);
-  s.tolerances = 5;
   return s;
 }
 
@@ -52,32 +74,34 @@ std::vector<const wp::Row*> rows_of(const wp::StudyResult& r, const wp::Method m
   return out;
 }
 
-/// One study shared by the tests of this file (the expensive part, computed once).
-const wp::StudyResult& study_2_4() {
-  static const wp::StudyResult r = wp::run_study(tc1(0.2, {2, 4}));
-  return r;
-}
-
 }  // namespace
 
 // @req R-ACC-1 R-ACC-3
-// The study of 2 and 4 elements: every method at 5 tolerances on each mesh; the time error
-// falls monotonically as the tolerance is tightened (each method's step shrinks by a factor
-// 2 (constant), 10^(1/3) (jerk and error controls) per tolerance, far more than the noise of
-// the error measure); the reference's own estimated error is below 5 % of every time error
-// (so that it cannot distort a measured error by more than that).
+// The study of 2 elements (test case 1 damped, tip-load release, 0.05 s): every method at 5
+// tolerances (sequences started one step coarser: tolerance_offset = −1); the steps rise and the time error falls strictly as the tolerance
+// is tightened (each method's step shrinks by a factor 2 (constant), 10^(1/3) (jerk and error
+// controls) per tolerance) wherever the error is resolvable against the reference (10× its
+// estimated uncertainty, a conservative bound); the total
+// error obeys the triangle inequality. The CSV has the contract's columns first, in order,
+// then the separation columns, one row per run, the stable method names.
 TEST(WorkPrecision, StudyOfTwoMeshesErrorsFallWithTolerance) {
-  const wp::StudyResult& r = study_2_4();
+  wp::StudySpec spec = tc1_damped(0.05, {2});
+  spec.reference_steps_per_period = 2048;
+  spec.tolerance_offset = -1;  // one step coarser: half the steps of the adaptive runs
+  const wp::StudyResult r = wp::run_study(spec);
   ASSERT_FALSE(r.reference_failed) << r.message;
-  EXPECT_EQ(r.rows.size(), 5U * 2U * 5U);
+  EXPECT_EQ(r.rows.size(), 5U * 5U);
   EXPECT_EQ(r.grid.size(), 1001U);
-  EXPECT_FALSE(r.extrapolated) << "two meshes: no order to estimate, the finest is the reference";
-  ASSERT_EQ(r.references.size(), 2U);
-  EXPECT_EQ(r.references[1].mesh_error, 0.0);
-  EXPECT_GT(r.references[0].mesh_error, 0.0);
-  double finest_time_error = HUGE_VAL;
+  EXPECT_FALSE(r.extrapolated) << "one mesh: it is its own mesh reference";
+  ASSERT_EQ(r.references.size(), 1U);
+  EXPECT_EQ(r.references[0].mesh_error, 0.0);
+  std::map<int, double> uncertainty;
+  for (const wp::MeshReference& ref : r.references) {
+    uncertainty[ref.elements] = ref.uncertainty;
+  }
+  int resolved = 0;
   for (const wp::Method m : wp::all_methods()) {
-    for (const int n : {2, 4}) {
+    for (const int n : {2}) {
       const auto rows = rows_of(r, m, n);
       ASSERT_EQ(rows.size(), 5U) << wp::to_string(m) << ", " << n;
       for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -86,64 +110,97 @@ TEST(WorkPrecision, StudyOfTwoMeshesErrorsFallWithTolerance) {
         EXPECT_GE(rows[k]->cpu_seconds, 0.0);
         // Triangle inequality: |y − R_∞| ≤ |y − R_n| + |R_n − R_∞| pointwise, so also in max.
         EXPECT_LE(rows[k]->error, rows[k]->time_error + rows[k]->mesh_error + 1e-15);
-        finest_time_error = std::min(finest_time_error, rows[k]->time_error);
         if (k > 0) {
-          EXPECT_LT(rows[k]->time_error, rows[k - 1]->time_error)
-              << wp::to_string(m) << ", " << n << " elements, tolerance " << rows[k]->tolerance;
           EXPECT_GT(rows[k]->steps, rows[k - 1]->steps);
+          // Resolvable: the error exceeds 10× the reference's own estimated error.
+          if (rows[k]->time_error > 10.0 * uncertainty[n]) {
+            ++resolved;
+            EXPECT_LT(rows[k]->time_error, rows[k - 1]->time_error)
+                << wp::to_string(m) << ", " << n << " elements, tolerance " << rows[k]->tolerance;
+          }
         }
       }
     }
   }
-  for (const wp::MeshReference& ref : r.references) {
-    EXPECT_LT(ref.uncertainty, 0.05 * finest_time_error) << ref.elements << " elements";
+  // Most of the 20 refinements must be resolvable, or the check above says little.
+  EXPECT_GE(resolved, 15);
+  std::ostringstream out;
+  wp::write_csv(r, out);
+  std::istringstream in(out.str());
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("method,elements,tolerance,steps,cpu_seconds,error,time_error,mesh_error,"
+                         "reference,",
+                         0),
+            0U)
+      << header;
+  const auto commas = std::count(header.begin(), header.end(), ',');
+  EXPECT_EQ(wp::csv_columns().size(), static_cast<std::size_t>(commas + 1));
+  std::set<std::string> methods;
+  std::string line;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    methods.insert(line.substr(0, line.find(',')));
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), commas) << line;
   }
+  EXPECT_EQ(rows, r.rows.size());
+  EXPECT_EQ(methods, (std::set<std::string>{"newmark-constant", "newmark-jerk", "newmark-error",
+                                            "galpha-constant", "galpha-error"}));
 }
 
 // @req R-ACC-1 R-ACC-3
-// Newmark's order: the time error of the constant step falls as Δt² (average acceleration is
-// second order, R-INT-1). The two finest steps (T_1/128, T_1/256: in the asymptotic range,
-// ω_1Δt ≤ 0.05) must give an observed order in [1.9, 2.1] (the MFEM rule p − 0.1, and no
-// super-convergence either: a reference polluted by the study's own error would raise it).
+// Newmark's and generalised-α's order on test case 1 as the thesis ran it (damped, tip-load
+// release, 2 elements, 0.2 s ≈ one period): the time error of the constant step falls as Δt²
+// (second order, R-INT-1, R-INT-4). The two finest steps (T/128, T/256: ω_1Δt ≤ 0.05) must
+// give an observed order in [1.9, 2.1] (the MFEM rule p − 0.1, and no super-convergence: a
+// reference polluted by the study's own error would raise it), and the reference's estimated
+// error must stay below 5 % of the finest time error (so that it cannot move p by more than
+// log2(1.05/0.95) ≈ 0.15 even at its conservative bound).
 TEST(WorkPrecision, NewmarkConstantStepIsSecondOrder) {
-  const wp::StudyResult& r = study_2_4();
-  for (const wp::Method m : {wp::Method::newmark_constant, wp::Method::galpha_constant}) {
-    for (const int n : {2, 4}) {
-      const auto rows = rows_of(r, m, n);
-      ASSERT_EQ(rows.size(), 5U);
-      EXPECT_DOUBLE_EQ(rows[4]->tolerance, 0.5 * rows[3]->tolerance);
-      const double p = flexb::testing::observed_order(rows[3]->time_error, rows[4]->time_error, 2.0);
-      EXPECT_GE(p, 1.9) << wp::to_string(m) << ", " << n << " elements";
-      EXPECT_LE(p, 2.1) << wp::to_string(m) << ", " << n << " elements";
-    }
+  wp::StudySpec s = tc1_damped(0.2, {2});
+  s.methods = {wp::Method::newmark_constant, wp::Method::galpha_constant};
+  s.reference_steps_per_period = 2048;
+  const wp::StudyResult r = wp::run_study(s);
+  ASSERT_FALSE(r.reference_failed) << r.message;
+  for (const wp::Method m : s.methods) {
+    const auto rows = rows_of(r, m, 2);
+    ASSERT_EQ(rows.size(), 5U);
+    EXPECT_DOUBLE_EQ(rows[4]->tolerance, 0.5 * rows[3]->tolerance);
+    const double p = flexb::testing::observed_order(rows[3]->time_error, rows[4]->time_error, 2.0);
+    EXPECT_GE(p, 1.9) << wp::to_string(m);
+    EXPECT_LE(p, 2.1) << wp::to_string(m);
+    EXPECT_LT(r.references[0].uncertainty, 0.05 * rows[4]->time_error) << wp::to_string(m);
   }
 }
 
 // @req R-ACC-3
 // The mesh error and its order. Expected: the Hermite cubic's frequencies converge as h⁴
 // (Strang & Fix: λ_h − λ = O(h^{2(k+1−m)}), k = 3, m = 2), and the tip deflection's error is
-// their phase error, so p → 4 where only the low modes matter. The sudden release of the
-// tip-load shape also excites the high modes (tip amplitudes ∝ j⁻⁴, frequency errors
-// (jh)⁴ ω_j t), whose sum alone converges only as (t h⁴)^{1/2} = h² while undamped; the
-// damping (β_c K: rate ∝ ω_j²) removes them with time. At t = 0.2 s with 2, 4, 8 elements
-// the observed p lies between (3.15 measured; 4.18 on 4, 8, 16 over the full 1.4 s): we require
-// 2.8 ≤ p ≤ 4.5 — below 2.8 the element would have lost an order, above 4.5 the reference
-// would not be converged — and mesh errors falling by ≥ 2^2.8 per halving of h.
+// their phase error, so p = 4 where the low modes carry the response — as here, started from
+// the first mode (measured 3.94 on 2, 4, 8 elements at 0.05 s; 4.18 for the damped tip-load
+// release on 4, 8, 16 over 1.4 s). (The undamped release of the tip-load shape converges only
+// as h²: its high modes, tip amplitudes ∝ j⁻⁴ with phase errors (jh)⁴ω_j t, sum to
+// (t h⁴)^{1/2}; measured 1.9.) The window 3.5 ≤ p ≤ 4.5 allows for the 2-element mesh being
+// pre-asymptotic and for the references' unresolved high-mode part (their uncertainty); the
+// premise that the coarse difference max|R_2 − R_4| is resolved (uncertainties < 10 % of it)
+// is checked. The mesh errors fall by ≥ 2^3.5 per halving of h.
 TEST(WorkPrecision, MeshErrorFallsAtTheHermiteOrder) {
-  wp::StudySpec s = tc1(0.2, {2, 4, 8});
+  wp::StudySpec s = tc1(0.05, {2, 4, 8});
   s.methods = {wp::Method::newmark_constant};
   const wp::StudyResult r = wp::run_study(s);
   ASSERT_FALSE(r.reference_failed) << r.message;
   EXPECT_TRUE(r.extrapolated);
   EXPECT_TRUE(r.mesh_order_estimated);
-  EXPECT_GE(r.mesh_order, 2.8);
+  EXPECT_GE(r.mesh_order, 3.5);
   EXPECT_LE(r.mesh_order, 4.5);
   ASSERT_EQ(r.references.size(), 3U);
-  const double factor = std::pow(2.0, 2.8);
+  const double factor = std::pow(2.0, 3.5);
   EXPECT_GT(r.references[0].mesh_error, factor * r.references[1].mesh_error);
   EXPECT_GT(r.references[1].mesh_error, factor * r.references[2].mesh_error);
+  const double d_coarse = wp::max_difference(r.references[0].tip, r.references[1].tip);
   for (const wp::MeshReference& ref : r.references) {
-    EXPECT_LT(ref.uncertainty, 0.1 * ref.mesh_error) << ref.elements << " elements";
+    EXPECT_LT(ref.uncertainty, 0.1 * d_coarse) << ref.elements << " elements";
   }
   // A given order is used as given (no estimate).
   s.mesh_order = 4.0;
@@ -157,35 +214,6 @@ TEST(WorkPrecision, MeshErrorFallsAtTheHermiteOrder) {
   const double d = wp::max_difference(given.references[0].tip, given.references[1].tip);
   EXPECT_TRUE(near(given.references[1].mesh_error, d / 15.0, flexb::testing::kRoundOff * 1e3));
   EXPECT_TRUE(near(given.references[0].mesh_error, 16.0 * d / 15.0, flexb::testing::kRoundOff * 1e3));
-}
-
-// @req R-ACC-1
-// The CSV: the contract's columns first, in order, then the separation columns; one row per
-// run; the method names are the stable ones.
-TEST(WorkPrecision, CsvHasTheContractColumns) {
-  const wp::StudyResult& r = study_2_4();
-  std::ostringstream out;
-  wp::write_csv(r, out);
-  std::istringstream in(out.str());
-  std::string header;
-  std::getline(in, header);
-  EXPECT_EQ(header.rfind("method,elements,tolerance,steps,cpu_seconds,error,time_error,mesh_error,"
-                         "reference,",
-                         0),
-            0U)
-      << header;
-  std::set<std::string> methods;
-  std::string line;
-  std::size_t rows = 0;
-  while (std::getline(in, line)) {
-    ++rows;
-    methods.insert(line.substr(0, line.find(',')));
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), std::count(header.begin(), header.end(), ','));
-  }
-  EXPECT_EQ(rows, r.rows.size());
-  EXPECT_EQ(methods, (std::set<std::string>{"newmark-constant", "newmark-jerk", "newmark-error",
-                                            "galpha-constant", "galpha-error"}));
-  EXPECT_EQ(wp::csv_columns().size(), static_cast<std::size_t>(std::count(header.begin(), header.end(), ',') + 1));
 }
 
 // @req R-ACC-3
@@ -264,9 +292,14 @@ TEST(WorkPrecision, MethodsTolerancesAndOptions) {
   EXPECT_DOUBLE_EQ(dt[4], 0.01 / 16.0);
   const auto jerk = wp::tolerances(s, wp::Method::newmark_jerk, 0.16);
   EXPECT_TRUE(near(jerk[2], s.jerk_critical, 1e-15)) << "the scene's J_cr is the middle value";
-  const auto rel = wp::tolerances(s, wp::Method::newmark_error, 0.16);
+  auto rel = wp::tolerances(s, wp::Method::newmark_error, 0.16);
   EXPECT_TRUE(near(rel[0], 1e-3, 1e-15));
   EXPECT_TRUE(near(rel[4], 1e-7, 1e-15));
+  wp::StudySpec coarser = s;
+  coarser.tolerance_offset = -1;
+  rel = wp::tolerances(coarser, wp::Method::newmark_error, 0.16);
+  EXPECT_TRUE(near(rel[0], 1e-2, 1e-15));
+  EXPECT_DOUBLE_EQ(wp::tolerances(coarser, wp::Method::newmark_constant, 0.16)[0], 0.02);
 
   const flexb::integ::Options ga = wp::run_options(s, wp::Method::galpha_error, 1e-6);
   EXPECT_EQ(ga.method, flexb::integ::Method::generalized_alpha);
@@ -307,6 +340,7 @@ TEST(WorkPrecision, SpecIsCheckedAtTheBoundary) {
   EXPECT_TRUE(bad([](wp::StudySpec& s) { s.initial_dt = 0.0; }, "initial_dt"));
   EXPECT_TRUE(bad([](wp::StudySpec& s) { s.jerk_critical = -1.0; }, "jerk_critical"));
   EXPECT_TRUE(bad([](wp::StudySpec& s) { s.tolerances = 4; }, "tolerances"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.tolerance_offset = 11; }, "tolerance_offset"));
   EXPECT_TRUE(bad([](wp::StudySpec& s) { s.output_intervals = 5; }, "output_intervals"));
   EXPECT_TRUE(bad([](wp::StudySpec& s) { s.reference_steps_per_period = 10; },
                   "reference_steps_per_period"));
