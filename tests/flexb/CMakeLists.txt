@@ -17,3 +17,8 @@ flexb_test(NAME test_run SOURCES test_run.cpp
            USES problem_definition time_integration dynamic_equations linear_algebra)
 target_compile_definitions(test_run PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>")
 add_dependencies(test_run flexb)
+
+# flexb accuracy (the work-precision study) through the real binary.
+flexb_test(NAME test_accuracy SOURCES test_accuracy.cpp USES contracts)
+target_compile_definitions(test_accuracy PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>")
+add_dependencies(test_accuracy flexb)
