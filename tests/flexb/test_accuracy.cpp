@@ -1,6 +1,12 @@
 // Tests of `flexb accuracy` (src/flexb/cmd_accuracy.cpp): the real binary on a short copy of
 // the shipped scene scenes/ch4-yuh-young-tc1.toml (0.1 s instead of 1.4 s, 2 and 4 elements:
 // seconds in the coverage and ASan builds).
+// GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex> (std::function in
+// _State, GCC bug 105562) in the -O1 ASan build; the warning is off for this test file only,
+// before <regex> is included. Nothing of this file's own code is affected.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "flexb_runner.hpp"
 
 #include <gtest/gtest.h>

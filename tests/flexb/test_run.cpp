@@ -12,6 +12,12 @@
 // collapse), ρA = 1e-300 with EI = 1e12 makes the initial accelerations overflow (nan), SIGINT
 // and SIGTERM sent to the running process (interrupted). The scene keys of [time] added for
 // `flexb run` are read in-process.
+// GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex> (std::function in
+// _State, GCC bug 105562) in the -O1 ASan build; the warning is off for this test file only,
+// before <regex> is included. Nothing of this file's own code is affected.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "flexb_runner.hpp"
 #include "flexb_test_support.hpp"
 #include "problem_definition/scene.hpp"
