@@ -16,6 +16,8 @@ set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 option(FLEXB_BUILD_TESTS "Build the unit, module and verification tests" ON)
 option(FLEXB_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(FLEXB_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+set(FLEXB_TEST_CXX_FLAGS "" CACHE STRING
+    "Compiler options for the test programs' own sources only (after CMAKE_CXX_FLAGS)")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
@@ -85,14 +87,12 @@ endif()
 if(CMAKE_UNITY_BUILD)
   flexb_unity_suppressions(${PROJECT_SOURCE_DIR})
   set(flexb_unity_alone
-    src/element_matrices/spatial_element.cpp          # kWhere (element_matrices.cpp)
-    src/flexb/cmd_scene_check.cpp                     # help (cmd_modes.cpp)
-    src/flexb/cmd_verify.cpp                          # cell (cmd_sweep.cpp)
-    src/verification_catalogue/chapter3.cpp           # kElements, shadowed in chapter4.cpp
-    tests/problem_definition/test_scene.cpp           # kBeam (test_model.cpp), read (test_overrides.cpp)
-    verification/element/verify_static_and_derivatives.cpp  # kRhoA, kEI (verify_frequencies.cpp)
+    # (none: every source joins its target's batches; add "path  # the clashing name (file)")
   )
   foreach(f IN LISTS flexb_unity_alone)
+    if(NOT FLEXB_BUILD_TESTS AND f MATCHES "^(tests|verification)/")
+      continue()  # not a source of this build (preset fuzz builds no tests)
+    endif()
     get_filename_component(d ${PROJECT_SOURCE_DIR}/${f} DIRECTORY)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/${f} DIRECTORY ${d}
                                 PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -5,7 +5,8 @@ add_library(flexb_warnings INTERFACE)
 target_compile_options(flexb_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror
   # GCC 12 at -O2/-O3 reports false -Wrestrict inside libstdc++'s std::string operator+
-  # (GCC bug 105651, fixed in GCC 13); it fired on correct code in output.cpp and the tests.
+  # (a known false positive of GCC 12, fixed in GCC 13); it fired on correct code in output.cpp
+  # and the tests.
   # Only the optimised (Release) build sees it; every other warning stays an error.
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release>>:-Wno-restrict>)
 
@@ -51,6 +52,12 @@ function(flexb_test)
   endforeach()
   target_compile_definitions(${T_NAME} PRIVATE
     FLEXB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLEXB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # FLEXB_TEST_CXX_FLAGS: options for the test program's own sources only, after
+  # CMAKE_CXX_FLAGS (preset check: see the reason there).
+  if(FLEXB_TEST_CXX_FLAGS)
+    separate_arguments(test_flags UNIX_COMMAND "${FLEXB_TEST_CXX_FLAGS}")
+    target_compile_options(${T_NAME} PRIVATE ${test_flags})
+  endif()
   set(props TIMEOUT 900)
   if(T_LABELS)
     list(APPEND props LABELS "${T_LABELS}")

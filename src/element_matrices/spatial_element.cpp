@@ -19,7 +19,7 @@ namespace flexb::elem {
 
 namespace {
 
-constexpr const char* kWhere = "spatial_element";
+constexpr const char* kSpatialWhere = "spatial_element";
 
 struct GaussPoint {
   double xi;  ///< node on [0, 1]
@@ -253,28 +253,28 @@ bool any_nonzero(const std::array<double, 3>& v) {
 
 void require_finite3(const std::string_view argument, const std::array<double, 3>& v) {
   for (const double c : v) {
-    require_finite(kWhere, argument, c);
+    require_finite(kSpatialWhere, argument, c);
   }
 }
 
 void check_inputs(const SpatialKinematics& kin, const SpatialProperties& props,
                   const RigidBodyMotion& mo, const SpatialTerms& terms) {
-  require(std::isfinite(kin.l) && kin.l > 0.0, kWhere, "l", kin.l, "a finite value > 0 m");
+  require(std::isfinite(kin.l) && kin.l > 0.0, kSpatialWhere, "l", kin.l, "a finite value > 0 m");
   for (const auto& [name, v] : {std::pair{"l_dot", kin.l_dot}, std::pair{"l_ddot", kin.l_ddot},
                                 std::pair{"d", kin.d}, std::pair{"d_dot", kin.d_dot},
                                 std::pair{"d_ddot", kin.d_ddot}, std::pair{"X0", kin.X0},
                                 std::pair{"X0_dot", kin.X0_dot},
                                 std::pair{"axial_speed", kin.axial_speed},
                                 std::pair{"L_ddot", kin.L_ddot}, std::pair{"a_x", mo.a_x}}) {
-    require_finite(kWhere, name, v);
+    require_finite(kSpatialWhere, name, v);
   }
-  require(std::isfinite(props.rho_A) && props.rho_A > 0.0, kWhere, "rho_A", props.rho_A,
+  require(std::isfinite(props.rho_A) && props.rho_A > 0.0, kSpatialWhere, "rho_A", props.rho_A,
           "a finite value > 0 kg/m");
-  require(std::isfinite(props.EI_y) && props.EI_y >= 0.0, kWhere, "EI_y", props.EI_y,
+  require(std::isfinite(props.EI_y) && props.EI_y >= 0.0, kSpatialWhere, "EI_y", props.EI_y,
           "a finite value >= 0 N m^2");
-  require(std::isfinite(props.EI_z) && props.EI_z >= 0.0, kWhere, "EI_z", props.EI_z,
+  require(std::isfinite(props.EI_z) && props.EI_z >= 0.0, kSpatialWhere, "EI_z", props.EI_z,
           "a finite value >= 0 N m^2");
-  require(std::isfinite(terms.tip_mass) && terms.tip_mass >= 0.0, kWhere, "tip_mass",
+  require(std::isfinite(terms.tip_mass) && terms.tip_mass >= 0.0, kSpatialWhere, "tip_mass",
           terms.tip_mass, "a finite value >= 0 kg");
   require_finite3("omega", mo.omega);
   require_finite3("omega_dot", mo.omega_dot);

@@ -138,7 +138,7 @@ out::Json to_json(const std::vector<verify::Check>& checks) {
 }
 
 /// A Markdown table cell: '|' escaped, newlines as spaces.
-std::string cell(const std::string& s) {
+std::string md_cell(const std::string& s) {
   std::string out;
   for (const char ch : s) {
     if (ch == '|') {
@@ -194,7 +194,7 @@ class Footnotes {
   }
   void write(std::ostream& md) const {
     for (std::size_t i = 0; i < reasons_.size(); ++i) {
-      md << "[^" << i + 1 << "]: " << cell(reasons_[i]) << "\n";
+      md << "[^" << i + 1 << "]: " << md_cell(reasons_[i]) << "\n";
     }
   }
 
@@ -220,8 +220,8 @@ void write_table(const std::vector<const verify::Check*>& rows, Footnotes& notes
   md << "| Check | Requirement | Source | Quantity | Published | Computed | Tolerance | Verdict |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (const verify::Check* k : rows) {
-    md << "| " << cell(k->id) << " | " << cell(k->requirement) << " | " << cell(k->source)
-       << " | " << cell(k->quantity) << " | " << rounded(k->published, k->tolerance) << " | "
+    md << "| " << md_cell(k->id) << " | " << md_cell(k->requirement) << " | " << md_cell(k->source)
+       << " | " << md_cell(k->quantity) << " | " << rounded(k->published, k->tolerance) << " | "
        << rounded(k->computed, k->tolerance) << " | " << short_number(k->tolerance)
        << notes.mark(k->tolerance_reason) << " | "
        << (k->verdict == verify::Verdict::fail ? "**FAIL**" : verify::to_string(k->verdict))

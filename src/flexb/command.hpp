@@ -9,6 +9,7 @@
 // of registrations; the action's return value is the exit status.
 #pragma once
 
+#include "flexb/registration.hpp"
 #include "output/output.hpp"
 #include "problem_definition/scene.hpp"
 
@@ -29,16 +30,6 @@ namespace flexb::cli {
 inline constexpr int kSuccess = 0;
 inline constexpr int kAnalysisSaysNo = 1;
 inline constexpr int kBadInput = 2;
-
-/// What a subcommand does when chosen; returns the exit status. It may throw
-/// scene::SceneError or InvalidArgument (exit 2, message printed by main) — anything else is
-/// reported as an internal error (exit 1).
-using Action = std::function<int()>;
-
-struct Registration {
-  CLI::App* command = nullptr;
-  Action action;
-};
 
 /// The options every analysis command takes: --quiet (no progress line) and --plot[=FILE]
 /// (PNG plots beside the outputs, or to FILE).

@@ -3,13 +3,14 @@
 // register_<name> per file, in alphabetical order).
 #pragma once
 
-#include "flexb/command.hpp"
+#include "flexb/registration.hpp"
 
 #include <vector>
 
 namespace flexb::cli {
 
-/// Registers every subcommand with app.
+/// Registers every subcommand with app (CLI::App is only declared here: the generated
+/// definition compiles without CLI11).
 [[nodiscard]] std::vector<Registration> register_all(CLI::App& app);
 
 }  // namespace flexb::cli

@@ -27,7 +27,7 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
     }
   }
   // Built by appending: GCC 12 at -O2 reports a false -Wrestrict for "." + std::string&&
-  // (GCC bug 105651), which broke the release build.
+  // (a known false positive of GCC 12, fixed in GCC 13), which broke the release build.
   std::string name = ".";
   name += target_.filename().string();
   name += ".tmp-";

@@ -26,10 +26,10 @@ namespace {
 constexpr double kRhoA = kYuhYoungRhoA;  // kg/m
 constexpr double kEI = kYuhYoungEI;      // N·m²
 constexpr double kL = 1.0;               // m
-constexpr int kElements = 10;
+constexpr int kRootElements = 10;
 
 db::Model model(const db::TipSupport tip, const double tip_mass) {
-  db::ModelSpec spec = db::protruding_beam_spec(kElements, kRhoA, kEI);
+  db::ModelSpec spec = db::protruding_beam_spec(kRootElements, kRhoA, kEI);
   spec.tip = tip;
   spec.tip_mass = tip_mass;
   spec.effects = db::implied_effects(spec);

@@ -344,7 +344,7 @@ TEST(References, NothingOutsideTheRepositoryIsCited) {
   const fs::path root = fresh("references");
   write(root / "README.md", "See docs/scenes.md and `docs/outputs.md`.\n");
   write(root / "src" / "m" / "m.cpp",
-        "// tissue 3 is no citation; a numerical issue is none either\n");
+        "// tissue 3 is no citation; a numerical issue is none either; nor is debug 3\n");
   write(root / "notes" / "x.md", std::string("outside the places: ../") + "shared\n");
   r = run_python(tool, root, "references-good");
   EXPECT_EQ(r.status, 0) << r.output;
@@ -353,7 +353,9 @@ TEST(References, NothingOutsideTheRepositoryIsCited) {
       {root / "src" / "m" / "m.hpp", std::string("// see ../") + "shared/brief\n"},
       {root / "scenes" / "s.toml", std::string("# (") + "DESIGN" + ".md)\n"},
       {root / "interfaces" / "i.md", std::string("the ") + "scenes" + ".md contract\n"},
-      {root / "tests" / "t.cpp", std::string("// ") + "issues" + " 5 and 6\n"}};
+      {root / "tests" / "t.cpp", std::string("// ") + "issues" + " 5 and 6\n"},
+      {root / "cmake" / "c.cmake", std::string("# (GCC ") + "bug" + " 105651)\n"},
+      {root / "bench" / "b.cpp", std::string("// fixed in ") + "PR" + " #12\n"}};
   for (const auto& [path, line] : bad) {
     write(path, "first line\n" + line);
   }

@@ -23,10 +23,10 @@ using flexb::testing::near;
 
 namespace {
 
-const std::string kBeam = flexb::testing::kYuhYoungBeamToml;
+const std::string kBeamToml = flexb::testing::kYuhYoungBeamToml;
 const std::string kAxial = "[axial]\nprofile = \"polynomial\"\nL0 = 0.525\nv = -0.1145\n";
 
-sc::Scene read(const std::string& text) { return sc::read_scene(text, "test.toml"); }
+sc::Scene read_toml(const std::string& text) { return sc::read_scene(text, "test.toml"); }
 
 /// The resolved TOML without its first line (which names the file).
 std::string body(const sc::Scene& s) {
@@ -39,7 +39,7 @@ std::string body(const sc::Scene& s) {
 // @req R-SCENE-1
 // Only the required keys: every other key takes the default the interface spec states.
 TEST(SceneReader, MinimalSceneGetsEveryDefault) {
-  const sc::Scene s = read(kBeam + kAxial + "[time]\nend = 1.4\n[stability]\nU_max = 40\n");
+  const sc::Scene s = read_toml(kBeamToml + kAxial + "[time]\nend = 1.4\n[stability]\nU_max = 40\n");
   ASSERT_TRUE(s.beam && s.axial && s.time && s.stability);
   EXPECT_FALSE(s.is_pipe());
   EXPECT_EQ(s.title, "");
@@ -66,8 +66,8 @@ TEST(SceneReader, MinimalSceneGetsEveryDefault) {
 // @req R-SCENE-1
 // Every original key of docs/scenes.md (and time.start) is read into its field.
 TEST(SceneReader, EveryKeyIsRead) {
-  const sc::Scene s = read(
-      "title = \"all keys\"\n" + kBeam +
+  const sc::Scene s = read_toml(
+      "title = \"all keys\"\n" + kBeamToml +
       "[axial]\nprofile = \"perturbed\"\nL0 = 1.5\nv = 0.2\nepsilon = 0.1\nomega = 3.0\n"
       "cause = \"acceleration-field\"\n"
       "[tip]\nsupport = \"pinned\"\nmass = 0.05\n"
@@ -89,7 +89,7 @@ TEST(SceneReader, EveryKeyIsRead) {
   EXPECT_EQ(s.damping.xi2, 0.01533);
   EXPECT_EQ(s.time->start, 0.5);
   // initial.tip_deflection needs a free tip (R-SCENE-3): read beside the default support.
-  EXPECT_EQ(read(kBeam + kAxial + "[initial]\ntip_deflection = 0.01\n").initial.tip_deflection, 0.01);
+  EXPECT_EQ(read_toml(kBeamToml + kAxial + "[initial]\ntip_deflection = 0.01\n").initial.tip_deflection, 0.01);
   EXPECT_EQ(s.time->end, 2.0);
   EXPECT_EQ(s.time->step, sc::StepControl::constant);
   EXPECT_EQ(s.time->dt, 1e-4);
@@ -102,7 +102,7 @@ TEST(SceneReader, EveryKeyIsRead) {
   EXPECT_EQ(s.line_of("tip"), 13);
   EXPECT_EQ(s.line_of("tip.no_such_key"), 13) << "falls back to the enclosing table";
 
-  const sc::Scene ramp = read(kBeam +
+  const sc::Scene ramp = read_toml(kBeamToml +
                               "[axial]\nprofile = \"smooth-ramp\"\nL0 = 0.5\nc = 0.5\ntau = 2\n"
                               "hold = true\n[damping]\nmodel = \"yuh-young\"\n");
   EXPECT_EQ(ramp.axial->c, 0.5);
@@ -111,7 +111,7 @@ TEST(SceneReader, EveryKeyIsRead) {
   EXPECT_EQ(ramp.damping.model, sc::DampingModel::yuh_young);
 
   const sc::Scene pipe =
-      read("[pipe]\nsupports = \"clamped-free\"\nbeta = 0.6\nelements = 10\n[stability]\nU_max = 15\n");
+      read_toml("[pipe]\nsupports = \"clamped-free\"\nbeta = 0.6\nelements = 10\n[stability]\nU_max = 15\n");
   ASSERT_TRUE(pipe.is_pipe());
   EXPECT_EQ(pipe.pipe->supports, sc::PipeSupports::clamped_free);
   EXPECT_EQ(pipe.pipe->beta, 0.6);
@@ -123,7 +123,7 @@ TEST(SceneReader, EveryKeyIsRead) {
 // @req R-SCENE-2
 // U = L L̇ √(ρA/EI) at t_start (Eq. 5.12 with v = L̇); l = L/n; m̂ = mass_ratio·ρA·L(t_start).
 TEST(SceneReader, DerivedQuantitiesFollowTheirDefinitions) {
-  const sc::Scene s = read(kBeam + "[axial]\nprofile = \"polynomial\"\nL0 = 0.5\nv = 0.2\na = 0.4\n"
+  const sc::Scene s = read_toml(kBeamToml + "[axial]\nprofile = \"polynomial\"\nL0 = 0.5\nv = 0.2\na = 0.4\n"
                                    "[tip]\nmass_ratio = 0.1\n[time]\nstart = 1.0\nend = 2.0\n");
   const double L = 0.5 + 0.2 * 1.0 + 0.5 * 0.4 * 1.0;  // 0.9 m at t = 1 s
   const double L_dot = 0.2 + 0.4 * 1.0;
@@ -139,10 +139,10 @@ TEST(SceneReader, DerivedQuantitiesFollowTheirDefinitions) {
 
   // Parabolic L = η√t: U = (η²/2)√(ρA/EI) at every instant (Sec. 5.5); without [time] the
   // instant is where L = frozen_L (1 m by default).
-  const std::string parabolic = kBeam + "[axial]\nprofile = \"parabolic\"\neta = 0.8\n";
+  const std::string parabolic = kBeamToml + "[axial]\nprofile = \"parabolic\"\neta = 0.8\n";
   const double U_similarity = 0.5 * 0.8 * 0.8 * std::sqrt(0.018389 / 0.098288);
-  const sc::Scene p1 = read(parabolic + "[time]\nstart = 0.3\nend = 4.0\n");
-  const sc::Scene p2 = read(parabolic + "[stability]\nU_max = 40\n");
+  const sc::Scene p1 = read_toml(parabolic + "[time]\nstart = 0.3\nend = 4.0\n");
+  const sc::Scene p2 = read_toml(parabolic + "[stability]\nU_max = 40\n");
   EXPECT_TRUE(near(p1.derived.U, U_similarity, kRoundOff));
   EXPECT_TRUE(near(p2.derived.U, U_similarity, kRoundOff));
   EXPECT_TRUE(near(p2.derived.L, 1.0, kRoundOff));
@@ -155,7 +155,7 @@ TEST(SceneReader, DerivedQuantitiesFollowTheirDefinitions) {
 // material_properties, the section formulas of geometric_properties: A = b t, I_y = b t³/12).
 TEST(SceneReader, MaterialAndSectionGiveRhoAAndEI) {
   const std::string axial = "[axial]\nprofile = \"polynomial\"\nL0 = 1\n";
-  const sc::Scene s = read("[beam]\nmaterial = \"aluminium\"\nelements = 4\n"
+  const sc::Scene s = read_toml("[beam]\nmaterial = \"aluminium\"\nelements = 4\n"
                            "section = { shape = \"rectangle\", width = 0.0127, thickness = 0.0015875 }\n" +
                            axial);
   const flexb::mat::Material al = flexb::mat::named_material("aluminium");
@@ -164,17 +164,17 @@ TEST(SceneReader, MaterialAndSectionGiveRhoAAndEI) {
   EXPECT_EQ(s.beam->source, sc::BeamSource::material_and_section);
   EXPECT_TRUE(near(s.beam->rho_A, al.density * b * t, kRoundOff));
   EXPECT_TRUE(near(s.beam->EI, al.E * b * t * t * t / 12.0, kRoundOff));
-  const sc::Scene custom = read("[beam]\nE = 2e11\ndensity = 8000\nelements = 2\n"
+  const sc::Scene custom = read_toml("[beam]\nE = 2e11\ndensity = 8000\nelements = 2\n"
                                 "section = { shape = \"circle\", diameter = 0.01 }\n" + axial);
   const double pi = std::acos(-1.0);
   EXPECT_EQ(custom.beam->material, "custom");
   EXPECT_TRUE(near(custom.beam->rho_A, 8000.0 * pi * 1e-4 / 4.0, kRoundOff));
   EXPECT_TRUE(near(custom.beam->EI, 2e11 * pi * 1e-8 / 64.0, kRoundOff));
-  const sc::Scene tube = read("[beam]\nmaterial = \"steel\"\nelements = 2\n"
+  const sc::Scene tube = read_toml("[beam]\nmaterial = \"steel\"\nelements = 2\n"
                               "section = { shape = \"hollow-circle\", diameter = 0.02, inner_diameter = 0.01 }\n" +
                               axial);
   EXPECT_TRUE(near(tube.beam->EI, flexb::mat::named_material("steel").E * pi * (1.6e-7 - 1e-8) / 64.0, kRoundOff));
-  const sc::Scene box = read("[beam]\nmaterial = \"steel\"\nelements = 2\n"
+  const sc::Scene box = read_toml("[beam]\nmaterial = \"steel\"\nelements = 2\n"
                              "section = { shape = \"hollow-rectangle\", width = 0.02, height = 0.04, wall = 0.002 }\n" +
                              axial);
   EXPECT_TRUE(near(box.beam->area, 0.02 * 0.04 - 0.016 * 0.036, kRoundOff));
@@ -185,7 +185,7 @@ TEST(SceneReader, MaterialAndSectionGiveRhoAAndEI) {
 // A SceneError carries the file, line, key, value and expectation separately and in what().
 TEST(SceneReader, ErrorsNameFileLineKeyValueAndExpectation) {
   try {
-    (void)sc::read_scene(kBeam + "[axial]\nprofile = \"polynomial\"\nL0 = -2\n", "my.toml");
+    (void)sc::read_scene(kBeamToml + "[axial]\nprofile = \"polynomial\"\nL0 = -2\n", "my.toml");
     FAIL() << "a negative L0 must be refused";
   } catch (const sc::SceneError& e) {
     EXPECT_EQ(e.file(), "my.toml");
@@ -209,15 +209,15 @@ TEST(SceneReader, ErrorsNameFileLineKeyValueAndExpectation) {
 // L(t) > 0 must hold on the whole [time.start, time.end]: L = 0.525 − 0.1145 t reaches zero at
 // t = 0.525/0.1145 = 4.585 s, inside [0, 5] and outside [0, 4.5].
 TEST(SceneReader, LengthMustStayPositiveOverTheRun) {
-  const std::string base = kBeam + kAxial;
-  EXPECT_NO_THROW((void)read(base + "[time]\nend = 4.5\n"));
+  const std::string base = kBeamToml + kAxial;
+  EXPECT_NO_THROW((void)read_toml(base + "[time]\nend = 4.5\n"));
   EXPECT_TRUE(flexb::testing::throws_with<sc::SceneError>(
-      [&] { (void)read(base + "[time]\nend = 5\n"); },
+      [&] { (void)read_toml(base + "[time]\nend = 5\n"); },
       "axial.profile gives L(t) = 0 at t = 4.585 s, before time.end = 5"));
   // The perturbed profile L = L0(1 + ε sin ωt) + v t with v < 0 dips below zero between samples.
   EXPECT_TRUE(flexb::testing::throws_with<sc::SceneError>(
       [&] {
-        (void)read(kBeam +
+        (void)read_toml(kBeamToml +
                    "[axial]\nprofile = \"perturbed\"\nL0 = 1\nv = -0.5\nepsilon = 0.5\nomega = 20\n"
                    "[time]\nend = 10\n");
       },
@@ -228,26 +228,26 @@ TEST(SceneReader, LengthMustStayPositiveOverTheRun) {
 // The effect set follows SRS Sec. 4.4, one scene per rule; zero magnitudes are no effect.
 TEST(SceneEffects, DecidedFromTheScene) {
   using E = sc::Effect;
-  const sc::Scene plain = read(kBeam + kAxial);
+  const sc::Scene plain = read_toml(kBeamToml + kAxial);
   EXPECT_EQ(plain.effects.names(), std::vector<std::string>{"axial-motion"});
   // k2: root force and L̈ ≢ 0 only.
-  const std::string accelerated = kBeam + "[axial]\nprofile = \"polynomial\"\nL0 = 1\na = 9.81\n";
-  EXPECT_TRUE(read(accelerated).effects.has(E::root_force_k2));
-  EXPECT_FALSE(read(accelerated + "cause = \"acceleration-field\"\n").effects.has(E::root_force_k2));
-  EXPECT_FALSE(read(kBeam + kAxial).effects.has(E::root_force_k2)) << "constant velocity";
-  EXPECT_TRUE(read(kBeam + "[axial]\nprofile = \"parabolic\"\neta = 1\n").effects.has(E::root_force_k2));
+  const std::string accelerated = kBeamToml + "[axial]\nprofile = \"polynomial\"\nL0 = 1\na = 9.81\n";
+  EXPECT_TRUE(read_toml(accelerated).effects.has(E::root_force_k2));
+  EXPECT_FALSE(read_toml(accelerated + "cause = \"acceleration-field\"\n").effects.has(E::root_force_k2));
+  EXPECT_FALSE(read_toml(kBeamToml + kAxial).effects.has(E::root_force_k2)) << "constant velocity";
+  EXPECT_TRUE(read_toml(kBeamToml + "[axial]\nprofile = \"parabolic\"\neta = 1\n").effects.has(E::root_force_k2));
   // Tip mass only when m̂ > 0; a tip support only when not free.
-  EXPECT_TRUE(read(kBeam + kAxial + "[tip]\nmass = 0.01\n").effects.has(E::tip_mass));
-  EXPECT_FALSE(read(kBeam + kAxial + "[tip]\nmass = 0\n").effects.has(E::tip_mass));
-  EXPECT_FALSE(read(kBeam + kAxial + "[tip]\nmass_ratio = 0\n").effects.has(E::tip_mass));
-  EXPECT_TRUE(read(kBeam + kAxial + "[tip]\nsupport = \"clamped\"\n").effects.has(E::tip_support));
-  EXPECT_FALSE(read(kBeam + kAxial + "[tip]\nsupport = \"free\"\n").effects.has(E::tip_support));
+  EXPECT_TRUE(read_toml(kBeamToml + kAxial + "[tip]\nmass = 0.01\n").effects.has(E::tip_mass));
+  EXPECT_FALSE(read_toml(kBeamToml + kAxial + "[tip]\nmass = 0\n").effects.has(E::tip_mass));
+  EXPECT_FALSE(read_toml(kBeamToml + kAxial + "[tip]\nmass_ratio = 0\n").effects.has(E::tip_mass));
+  EXPECT_TRUE(read_toml(kBeamToml + kAxial + "[tip]\nsupport = \"clamped\"\n").effects.has(E::tip_support));
+  EXPECT_FALSE(read_toml(kBeamToml + kAxial + "[tip]\nsupport = \"free\"\n").effects.has(E::tip_support));
   // Damping: modal ratios not both zero, or Yuh–Young.
-  EXPECT_TRUE(read(kBeam + kAxial + "[damping]\nmodal_ratios = [0, 0.01]\n").effects.has(E::physical_damping));
-  EXPECT_FALSE(read(kBeam + kAxial + "[damping]\nmodal_ratios = [0, 0]\n").effects.has(E::physical_damping));
-  EXPECT_TRUE(read(kBeam + kAxial + "[damping]\nmodel = \"yuh-young\"\n").effects.has(E::physical_damping));
+  EXPECT_TRUE(read_toml(kBeamToml + kAxial + "[damping]\nmodal_ratios = [0, 0.01]\n").effects.has(E::physical_damping));
+  EXPECT_FALSE(read_toml(kBeamToml + kAxial + "[damping]\nmodal_ratios = [0, 0]\n").effects.has(E::physical_damping));
+  EXPECT_TRUE(read_toml(kBeamToml + kAxial + "[damping]\nmodel = \"yuh-young\"\n").effects.has(E::physical_damping));
   // A pipe scene: fluid flow only.
-  const sc::Scene pipe = read("[pipe]\nsupports = \"pinned-pinned\"\nbeta = 0.1\nelements = 4\n");
+  const sc::Scene pipe = read_toml("[pipe]\nsupports = \"pinned-pinned\"\nbeta = 0.1\nelements = 4\n");
   EXPECT_EQ(pipe.effects.names(), std::vector<std::string>{"fluid-flow"});
   EXPECT_STREQ(sc::to_string(E::tip_support), "tip-support");
 }
@@ -255,8 +255,8 @@ TEST(SceneEffects, DecidedFromTheScene) {
 // @req R-EFF-2
 // tip.mass = 0 and no [tip] resolve to the same scene, hence the same model and output.
 TEST(SceneEffects, ZeroTipMassEqualsNoTip) {
-  const sc::Scene without = read(kBeam + kAxial);
-  const sc::Scene zero = read(kBeam + kAxial + "[tip]\nmass = 0.0\nsupport = \"free\"\n");
+  const sc::Scene without = read_toml(kBeamToml + kAxial);
+  const sc::Scene zero = read_toml(kBeamToml + kAxial + "[tip]\nmass = 0.0\nsupport = \"free\"\n");
   EXPECT_EQ(body(without), body(zero));
   EXPECT_EQ(without.effects, zero.effects);
 }
@@ -265,14 +265,14 @@ TEST(SceneEffects, ZeroTipMassEqualsNoTip) {
 // The resolved TOML (scene-check's output) is a scene that reads back to the same resolution.
 TEST(SceneReader, ResolvedSceneReadsBack) {
   const std::vector<std::string> scenes{
-      kBeam + kAxial,
-      "title = \"quote \\\" and \\\\ and tab\\t\"\n" + kBeam +
+      kBeamToml + kAxial,
+      "title = \"quote \\\" and \\\\ and tab\\t\"\n" + kBeamToml +
           "[axial]\nprofile = \"smooth-ramp\"\nL0 = 0.5\nc = 0.3\ntau = 2\n"
           "[tip]\nmass_ratio = 0.25\nsupport = \"pinned\"\n[damping]\nmodel = \"yuh-young\"\n"
           "[time]\nend = 3\n[stability]\nU_max = 12.5\n",
-      kBeam + "[axial]\nprofile = \"parabolic\"\neta = 0.7\n[initial]\nshape = \"similarity-1\"\n"
+      kBeamToml + "[axial]\nprofile = \"parabolic\"\neta = 0.7\n[initial]\nshape = \"similarity-1\"\n"
               "[time]\nstart = 2.0\nend = 30\n",
-      kBeam + "[axial]\nprofile = \"perturbed\"\nL0 = 1\nepsilon = 0.2\nomega = 5\n"
+      kBeamToml + "[axial]\nprofile = \"perturbed\"\nL0 = 1\nepsilon = 0.2\nomega = 5\n"
               "[damping]\nmodal_ratios = [0.02, 0.03]\n",
       "[beam]\nmaterial = \"steel\"\nelements = 3\n"
       "section = { shape = \"hollow-rectangle\", width = 0.02, height = 0.04, wall = 0.002 }\n" +
@@ -285,8 +285,8 @@ TEST(SceneReader, ResolvedSceneReadsBack) {
       "[pipe]\nsupports = \"clamped-clamped\"\nbeta = 0.3\nelements = 8\n[stability]\nU_max = 9\n",
   };
   for (const auto& text : scenes) {
-    const sc::Scene first = read(text);
-    const sc::Scene again = read(sc::resolved_toml(first));
+    const sc::Scene first = read_toml(text);
+    const sc::Scene again = read_toml(sc::resolved_toml(first));
     EXPECT_EQ(body(first), body(again)) << text;
     EXPECT_EQ(first.effects, again.effects);
     EXPECT_EQ(first.title, again.title);

@@ -5,6 +5,7 @@
 #include "dynamic_equations/beam_system.hpp"
 #include "flexb_test_support.hpp"
 #include "linear_solvers/linear_solvers.hpp"
+#include "verification_catalogue/beam_data.hpp"
 
 #include <cmath>
 #include <string>
@@ -15,8 +16,9 @@ namespace {
 using flexb::db::AxialState;
 using flexb::testing::near;
 
-constexpr double kRhoA = 0.0183;
-constexpr double kEI = 5.345 * kRhoA;
+// Yuh & Young's beam (the catalogue's data); the checks hold for any beam.
+constexpr double kBeamRhoA = flexb::verify::kYuhYoungRhoA;  // kg/m
+constexpr double kBeamEI = flexb::verify::kYuhYoungEI;      // N m²
 
 }  // namespace
 
@@ -29,7 +31,7 @@ TEST(ElementStatic, TipLoadDeflectionIsExactForAnyElementCount) {
   const double L = 1.3;
   const double P = 0.02;  // N
   for (const int n : {1, 2, 3, 7, 12}) {
-    flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(n, kRhoA, kEI);
+    flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(n, kBeamRhoA, kBeamEI);
     const flexb::dyn::BeamSystem sys{flexb::db::Model(spec)};
     flexb::dyn::SystemMatrices out;
     (void)sys.assemble(AxialState{L, 0.0, 0.0}, out);
@@ -39,10 +41,10 @@ TEST(ElementStatic, TipLoadDeflectionIsExactForAnyElementCount) {
     const flexb::la::LuSolver lu(out.K);
     ASSERT_EQ(lu.status(), flexb::la::Status::success);
     const flexb::la::Vector u = lu.solve(f);
-    EXPECT_TRUE(near(u(tip_y), P * L * L * L / (3.0 * kEI), flexb::testing::kSolverRoundOff))
+    EXPECT_TRUE(near(u(tip_y), P * L * L * L / (3.0 * kBeamEI), flexb::testing::kSolverRoundOff))
         << n << " elements";
     // and the tip slope P L²/(2EI)
-    EXPECT_TRUE(near(u(tip_y + 1), P * L * L / (2.0 * kEI), flexb::testing::kSolverRoundOff));
+    EXPECT_TRUE(near(u(tip_y + 1), P * L * L / (2.0 * kBeamEI), flexb::testing::kSolverRoundOff));
   }
 }
 
@@ -73,10 +75,10 @@ double max_abs(const flexb::la::Matrix& a) { return a.cwiseAbs().maxCoeff(); }
 // @req R-ASSY-2
 TEST(ElementAssembly, AssembledTimeDerivativesAgreeWithCentralDifferences) {
   for (const Profile& prof : profiles()) {
-    flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(5, kRhoA, kEI);
+    flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(5, kBeamRhoA, kBeamEI);
     spec.cause = flexb::db::Cause::root_force;
     spec.tip = flexb::db::TipSupport::pinned;
-    spec.tip_mass = 0.1 * kRhoA * prof.profile.at(prof.t).L;
+    spec.tip_mass = 0.1 * kBeamRhoA * prof.profile.at(prof.t).L;
     spec.profile = prof.profile;
     spec.effects = flexb::db::implied_effects(spec);
     const flexb::dyn::BeamSystem sys{flexb::db::Model(spec)};
