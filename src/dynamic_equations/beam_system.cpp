@@ -98,6 +98,66 @@ ModalResult frequencies(const db::Model& model, const double L, const bool with_
   return r;
 }
 
+/// The stationary pencil without rotation terms in the scaled DOFs ψ = [y, l θ] per node (l: the
+/// length of an element at the node; φ = diag(d) ψ, d = 1 for y, 1/l for θ): K_s = AᵀA with A
+/// stacked from each element's factor R_e (k_s,e = R_eᵀR_e), and M_s. In these DOFs an element's
+/// k_s is EI/l³ times a constant matrix (Hermite cubics), so its null space (the rigid-body
+/// modes) is found to round-off. ok false when an element's k_s is not semi-definite or no
+/// element has stiffness.
+struct GramPencil {
+  la::Matrix A;
+  la::Matrix M;
+  la::Vector d;
+  bool ok = true;
+};
+
+GramPencil gram_pencil(const db::Model& model, const double L) {
+  require(std::isfinite(L) && L > 0.0, "natural_frequencies", "L", L, "a finite value > 0 m");
+  const la::Index n = model.n_dofs();
+  const db::AxialState stationary{L, 0.0, 0.0};
+  GramPencil p{la::zeros(4 * static_cast<la::Index>(model.n_elements()), n), la::zeros(n, n),
+               la::Vector::Ones(n)};
+  for (int e = 0; e < model.n_elements(); ++e) {
+    const db::Element& el = model.elements()[static_cast<std::size_t>(e)];
+    const double l = model.kinematics(e, stationary).l;
+    for (const std::size_t j : {std::size_t{1}, std::size_t{3}}) {
+      const la::Index dof = model.free_dof(el.dofs[j]);
+      if (dof >= 0) {
+        p.d(dof) = 1.0 / l;
+      }
+    }
+  }
+  la::Index rows = 0;
+  elem::ElementMatrices em;
+  for (int e = 0; e < model.n_elements() && p.ok; ++e) {
+    const db::Element& el = model.elements()[static_cast<std::size_t>(e)];
+    std::array<la::Index, 4> dofs{};
+    la::Vector4 de = la::Vector4::Ones();
+    for (std::size_t j = 0; j < 4; ++j) {
+      dofs[j] = model.free_dof(el.dofs[j]);
+      if (dofs[j] >= 0) {
+        de(static_cast<la::Index>(j)) = p.d(dofs[j]);
+      }
+    }
+    elem::element_matrices(model.kinematics(e, stationary), model.properties(e),
+                           model.terms(e, 0.0), em);
+    const la::Matrix4 ms = de.asDiagonal() * em.m * de.asDiagonal();
+    la::scatter_add(p.M, ms, dofs);
+    const la::SemidefiniteFactor f = la::semidefinite_factor(de.asDiagonal() * em.k * de.asDiagonal());
+    p.ok = f.status == la::Status::success;
+    for (la::Index q = 0; q < f.rank; ++q, ++rows) {
+      for (std::size_t j = 0; j < 4; ++j) {
+        if (dofs[j] >= 0) {
+          p.A(rows, dofs[j]) = f.r(q, static_cast<la::Index>(j));
+        }
+      }
+    }
+  }
+  p.ok = p.ok && rows > 0;
+  p.A.conservativeResize(rows, n);
+  return p;
+}
+
 /// The Rayleigh coefficients of the model at length L (4.2), (5.13); ω1, ω2 from the scaling
 /// of the reference (ω ∝ 1/L², see frequencies_scale_with_length) when available, otherwise
 /// from an eigen-solve at L.
@@ -165,7 +225,19 @@ void add_parts(const elem::ElementMatrices& em, const std::array<la::Index, 4>& 
 }  // namespace
 
 ModalResult natural_frequencies(const db::Model& model, const double L) {
-  return frequencies(model, L, true);
+  if (model.effects().rotation) {
+    return frequencies(model, L, true);  // k5 − k3 is not a sum of semi-definite element terms
+  }
+  const GramPencil p = gram_pencil(model, L);
+  if (!p.ok) {
+    return frequencies(model, L, true);
+  }
+  const la::SymmetricEigenResult eig = la::gram_generalized_eigen(p.A, p.M);
+  ModalResult r = from_eigenvalues(eig.status, eig.eigenvalues);
+  if (r.status == la::Status::success) {
+    r.modes = p.d.asDiagonal() * eig.eigenvectors;
+  }
+  return r;
 }
 
 ModalResult natural_frequency_values(const db::Model& model, const double L) {

@@ -10,6 +10,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
 #include <string>
@@ -137,6 +138,59 @@ SymmetricEigenResult symmetric_generalized_eigen(const Matrix& k, const Matrix& 
   result.eigenvalues = solver.eigenvalues();
   result.eigenvectors = solver.eigenvectors();
   return result;
+}
+
+SymmetricEigenResult gram_generalized_eigen(const Matrix& a, const Matrix& m) {
+  require_square_finite(m, "gram_generalized_eigen (M)");
+  if (a.rows() < 1 || a.cols() != m.rows() || !a.allFinite()) {
+    require(false, "gram_generalized_eigen", "A.cols()", static_cast<double>(a.cols()),
+            "the size of M (" + std::to_string(m.rows()) + "), at least one row, finite entries");
+  }
+  SymmetricEigenResult result;
+  const Eigen::LLT<Matrix> llt(m);
+  if (llt.info() != Eigen::Success) {
+    result.status = Status::numerical_issue;
+    return result;
+  }
+  const Matrix bt = llt.matrixL().solve(a.transpose());  // L⁻¹Aᵀ, n×r
+  const Eigen::BDCSVD<Matrix> svd(bt, Eigen::ComputeFullU);
+  if (svd.info() != Eigen::Success) {
+    result.status = Status::no_convergence;
+    return result;
+  }
+  const Index n = m.rows();
+  const Index k = svd.singularValues().size();  // min(n, r), descending
+  result.eigenvalues = Vector::Zero(n);
+  for (Index i = 0; i < k; ++i) {
+    const double s = svd.singularValues()(i);
+    result.eigenvalues(n - 1 - i) = s * s;
+  }
+  result.eigenvectors = llt.matrixU().solve(svd.matrixU().rowwise().reverse());
+  result.status = Status::success;
+  return result;
+}
+
+SemidefiniteFactor semidefinite_factor(const Matrix4& k) {
+  if (!k.allFinite()) {
+    require(false, "semidefinite_factor", "max |entry|", max_abs(k), "finite entries only");
+  }
+  constexpr double kNullTolerance = 1e-10;  // relative to λ_max: far above ε, far below the
+                                            // smallest non-zero eigenvalue of an element
+  const Eigen::SelfAdjointEigenSolver<Matrix4> eig(k);
+  SemidefiniteFactor f;
+  const double top = eig.eigenvalues().cwiseAbs().maxCoeff();
+  if (eig.info() != Eigen::Success || eig.eigenvalues()(0) < -kNullTolerance * top) {
+    return f;
+  }
+  f.status = Status::success;
+  for (Index q = 3; q >= 0; --q) {  // descending: the non-zero rows first
+    const double d = eig.eigenvalues()(q);
+    if (d > kNullTolerance * top) {
+      f.r.row(f.rank) = std::sqrt(d) * eig.eigenvectors().col(q).transpose();
+      ++f.rank;
+    }
+  }
+  return f;
 }
 
 namespace {

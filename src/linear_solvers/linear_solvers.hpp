@@ -136,6 +136,27 @@ struct SymmetricEigenResult {
 /// read). status numerical_issue when M is not positive definite.
 [[nodiscard]] SymmetricEigenResult symmetric_generalized_eigen(const Matrix& k, const Matrix& m);
 
+/// K φ = λ M φ with K = AᵀA given by its factor A (r×n, any r ≥ 1) and M symmetric positive
+/// definite (lower triangle read): λ_i = σ_i² for the singular values σ_i of L⁻¹Aᵀ (M = LLᵀ),
+/// φ_i = L⁻ᵀu_i from its left singular vectors (Golub & Van Loan 2013, Sec. 8.7). An eigenvalue
+/// carries an error of order ε σ_max σ_i instead of the ε λ_max of K's eigen-solve, so the low
+/// eigenvalues of a stiff pencil (λ_max/λ_1 ~ 10¹⁴) keep their digits. Eigenvalues ascending,
+/// the n − r beyond A's rank zero; eigenvectors M-orthonormal. status numerical_issue when M is
+/// not positive definite, no_convergence when the SVD fails.
+[[nodiscard]] SymmetricEigenResult gram_generalized_eigen(const Matrix& a, const Matrix& m);
+
+/// A factor R of a symmetric positive semi-definite 4×4 K (one element's stiffness): RᵀR = K on
+/// K's range, from K's eigen-decomposition; the rows of the eigenvalues ≤ 10⁻¹⁰ λ_max (K's null
+/// space, the element's rigid-body modes) are exactly zero, so that R maps a rigid-body motion
+/// to zero to round-off of R itself, not of K's entries. rank: the non-zero rows (they come
+/// first). status numerical_issue when an eigenvalue is < −10⁻¹⁰ λ_max (K indefinite).
+struct SemidefiniteFactor {
+  Status status = Status::numerical_issue;
+  Matrix4 r = Matrix4::Zero();
+  int rank = 0;
+};
+[[nodiscard]] SemidefiniteFactor semidefinite_factor(const Matrix4& k);
+
 struct SymmetricEigenvalues {
   Status status = Status::numerical_issue;
   Vector eigenvalues;  ///< ascending

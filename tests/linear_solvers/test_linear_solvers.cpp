@@ -10,6 +10,7 @@
 
 namespace la = flexb::la;
 using flexb::testing::kSolverRoundOff;
+using flexb::testing::kRoundOff;
 
 namespace {
 la::Matrix random_spd(const la::Index n) {
@@ -93,6 +94,67 @@ TEST(LinearSolvers, GeneralizedSymmetricEigenReconstructs) {
   la::Matrix not_pd = m;
   not_pd(0, 0) = -1.0;
   EXPECT_EQ(la::symmetric_generalized_eigen(k, not_pd).status, la::Status::numerical_issue);
+}
+
+// The factored solver (K = AᵀA given by A) gives the dense solver's eigenvalues and
+// M-orthonormal eigenvectors on a random pair (A 9×6, M SPD; tolerance: eigen-solve round-off
+// relative to the largest eigenvalue); a factor of fewer rows than columns (rank 3 of 6) gives
+// three zero eigenvalues first. M not positive definite: numerical_issue; A's column count
+// differing from M's size: InvalidArgument.
+// @req R-LA-3
+TEST(LinearSolvers, GramEigenEqualsTheDenseSolvers) {
+  const la::Matrix a = la::Matrix::Random(9, 6);
+  const la::Matrix m = random_spd(6);
+  const la::Matrix k = a.transpose() * a;
+  const auto dense = la::symmetric_generalized_eigen(k, m);
+  const auto gram = la::gram_generalized_eigen(a, m);
+  ASSERT_EQ(gram.status, la::Status::success);
+  const double scale = dense.eigenvalues.cwiseAbs().maxCoeff();
+  for (la::Index i = 0; i < 6; ++i) {
+    EXPECT_NEAR(gram.eigenvalues(i), dense.eigenvalues(i), kSolverRoundOff * scale) << i;
+  }
+  const la::Matrix& phi = gram.eigenvectors;
+  EXPECT_LE(la::max_abs(phi.transpose() * m * phi - la::identity(6)), kSolverRoundOff);
+  EXPECT_LE(la::max_abs(k * phi - m * phi * gram.eigenvalues.asDiagonal()),
+            kSolverRoundOff * la::max_abs(k));
+  const la::Matrix low = la::Matrix::Random(3, 6);  // rank 3: λ1 = λ2 = λ3 = 0
+  const auto deficient = la::gram_generalized_eigen(low, m);
+  ASSERT_EQ(deficient.status, la::Status::success);
+  ASSERT_EQ(deficient.eigenvalues.size(), 6);
+  for (la::Index i = 0; i < 3; ++i) {
+    EXPECT_EQ(deficient.eigenvalues(i), 0.0) << i;
+    EXPECT_GT(deficient.eigenvalues(i + 3), 0.0) << i;
+  }
+  EXPECT_LE(la::max_abs(low * deficient.eigenvectors.leftCols(3)), kSolverRoundOff);
+  la::Matrix not_pd = m;
+  not_pd(0, 0) = -1.0;
+  EXPECT_EQ(la::gram_generalized_eigen(a, not_pd).status, la::Status::numerical_issue);
+  EXPECT_THROW((void)la::gram_generalized_eigen(a, la::identity(5)), flexb::InvalidArgument);
+}
+
+// semidefinite_factor of the Hermite element's bending stiffness pattern (rank 2: the rigid-body
+// translation and rotation are its null space) gives RᵀR = K to round-off, two non-zero rows and
+// R·(rigid-body mode) = 0 to round-off; an indefinite K is numerical_issue, a non-finite entry an
+// InvalidArgument.
+// @req R-LA-3
+TEST(LinearSolvers, SemidefiniteFactorOfAnElementStiffness) {
+  la::Matrix4 k;
+  k << 12, 6, -12, 6, 6, 4, -6, 2, -12, -6, 12, -6, 6, 2, -6, 4;
+  const la::SemidefiniteFactor f = la::semidefinite_factor(k);
+  ASSERT_EQ(f.status, la::Status::success);
+  EXPECT_EQ(f.rank, 2);
+  EXPECT_LE(la::max_abs(f.r.transpose() * f.r - k), kRoundOff * 12.0);
+  EXPECT_EQ(f.r.bottomRows(2).cwiseAbs().maxCoeff(), 0.0);
+  const la::Vector4 translation(1.0, 0.0, 1.0, 0.0);
+  const la::Vector4 rotation(0.0, 1.0, 1.0, 1.0);  // y = x, θ = 1 with the slopes scaled by l
+  EXPECT_LE((f.r * translation).cwiseAbs().maxCoeff(), kRoundOff);
+  EXPECT_LE((f.r * rotation).cwiseAbs().maxCoeff(), kRoundOff);
+  la::Matrix4 indefinite = la::Matrix4::Identity();
+  indefinite(2, 2) = -1.0;
+  EXPECT_EQ(la::semidefinite_factor(indefinite).status, la::Status::numerical_issue);
+  la::Matrix4 bad = k;
+  bad(0, 0) = NAN;
+  EXPECT_THROW((void)la::semidefinite_factor(bad), flexb::InvalidArgument);
 }
 
 // The banded eigenvalue solver (LAPACK dsbgv) gives the dense solver's eigenvalues on banded

@@ -111,6 +111,26 @@ TEST(ElementFrequencies, TipMassFirstFrequencyMatchesExactFrequencyEquation) {
   }
 }
 
+// Fine meshes: ω1 of the cantilever with 200 and 500 elements, and with a 50 % tip mass with
+// 200 elements, against the exact root (TOMS 748 to full precision; μ = 0 is the bare
+// cantilever's 1 + cos βL cosh βL = 0). Tolerance 1e-9 relative: the discretisation error is
+// below 1e-11 there ((β₁h)⁴/1440 ≤ 5e-12), and the round-off of the factored eigen-solve is
+// bounded by ε σ_max/σ₁ = ε √(λ_max/λ₁) ≤ 2.2e-16 · 4.3e6 = 9.5e-10 (measured ≤ 2e-11). A
+// solve on the assembled K, whose round-off grows as ε λ_max/λ₁ ~ ε n⁴, was 7e-7 and 4e-6 off.
+// @req R-MODES-7
+TEST(ElementFrequencies, FineMeshFirstFrequencyStaysAtTheExactValue) {
+  const double beta_L = flexb::verify::cantilever_tip_mass_root(0.0);
+  for (const int n : {200, 500}) {
+    const flexb::la::Vector w = frequencies(n, kL, flexb::db::TipSupport::free, 0.0);
+    EXPECT_TRUE(near(w(0), exact_omega(beta_L, kL), 1e-9))
+        << n << " elements: relative error " << relative_error(w(0), exact_omega(beta_L, kL));
+  }
+  const double tip_beta_L = flexb::verify::cantilever_tip_mass_root(0.5);
+  const flexb::la::Vector wm = frequencies(200, kL, flexb::db::TipSupport::free, 0.5 * kRhoA * kL);
+  EXPECT_TRUE(near(wm(0), exact_omega(tip_beta_L, kL), 1e-9))
+      << "relative error " << relative_error(wm(0), exact_omega(tip_beta_L, kL));
+}
+
 // Tip supports: ω1 against β₁L = 3.926602 (clamped–pinned) and 4.730041 (clamped–clamped)
 // with 10 elements within 5e-5 relative (the O(h⁴) error bound of R-MODES-5; the published
 // 7 digits add at most 2·0.5e-6/3.9 = 2.6e-7 to ω ∝ (βL)²).
