@@ -7,6 +7,8 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <iterator>
 #include <system_error>
@@ -215,13 +217,107 @@ struct SceneDocument::Text {
 
 namespace {
 
+/// Line `line` (1-based) of text; empty past the end.
+std::string_view line_of(const std::string_view text, const std::size_t line) {
+  std::size_t begin = 0;
+  for (std::size_t i = 1; i < line && begin != std::string_view::npos; ++i) {
+    begin = text.find('\n', begin);
+    begin = begin == std::string_view::npos ? begin : begin + 1;
+  }
+  if (begin == std::string_view::npos || begin > text.size()) {
+    return {};
+  }
+  return text.substr(begin, text.find('\n', begin) - begin);
+}
+
+/// The end of the TOML key written from `from` in s: bare characters, dots, blanks and quoted
+/// parts ("…" with backslash escapes, '…' literal).
+std::size_t end_of_key(const std::string_view s, std::size_t at) {
+  while (at < s.size()) {
+    const char c = s[at];
+    if (c == '"' || c == '\'') {
+      ++at;
+      while (at < s.size() && s[at] != c) {
+        at += (c == '"' && s[at] == '\\') ? 2 : 1;
+      }
+      ++at;
+    } else if (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' ||
+               c == '.' || c == ' ' || c == '\t') {
+      ++at;
+    } else {
+      break;
+    }
+  }
+  return std::min(at, s.size());
+}
+
+/// The raw key of the table header on a line, or of the key-value pair whose value starts at
+/// `column` (1-based): the pair starts at the line's start or after the last '{' or ',' before
+/// the value outside quotes (an inline table). Empty when neither is found.
+std::string_view raw_key_at(const std::string_view s, const std::size_t column) {
+  const std::size_t first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) {
+    return {};
+  }
+  if (s[first] == '[') {
+    const std::size_t from = s.find_first_not_of('[', first);
+    return from == std::string_view::npos ? std::string_view{}
+                                          : s.substr(from, end_of_key(s, from) - from);
+  }
+  std::size_t start = first;
+  for (std::size_t at = first; at + 1 < column && at < s.size(); ++at) {
+    if (s[at] == '"' || s[at] == '\'') {
+      at = end_of_key(s, at) - 1;  // past a quoted part (of a key or a value)
+    } else if (s[at] == '{' || s[at] == ',') {
+      start = at + 1;
+    }
+  }
+  const std::size_t end = end_of_key(s, start);
+  return end < s.size() && s[end] == '=' ? s.substr(start, end - start) : std::string_view{};
+}
+
+/// The parts of a raw TOML key joined by '.', unquoted ("EI" and 'EI' are EI); toml++ reads
+/// it ("<raw> = 0"). Empty when raw is no key.
+std::string key_path(const std::string_view raw) {
+  try {
+    const toml::table t = toml::parse(std::string(raw) + " = 0");
+    std::string path;
+    for (const toml::table* at = &t; at != nullptr && at->size() == 1;) {
+      const toml::table* next = nullptr;
+      for (const auto& [key, node] : *at) {  // the one key of this level
+        path += (path.empty() ? "" : ".") + std::string(key.str());
+        next = node.as_table();
+      }
+      at = next;
+    }
+    return path;
+  } catch (const toml::parse_error&) {
+    return {};
+  }
+}
+
+/// The description of a parse error. toml++ garbles a quoted key in "cannot redefine existing
+/// …" ('"EIEI" ' for "EI" = …): the key is named again as the scene's line writes it.
+std::string description_of(const std::string_view text, const toml::parse_error& e) {
+  std::string d(e.description());
+  const std::size_t redefine = d.find("cannot redefine existing ");
+  const std::size_t open = redefine == std::string::npos ? redefine : d.find('\'', redefine);
+  const std::size_t close = d.rfind('\'');
+  if (open == std::string::npos || close <= open) {
+    return d;
+  }
+  const std::string key = key_path(raw_key_at(line_of(text, e.source().begin.line),
+                                              e.source().begin.column));
+  return key.empty() ? d : d.substr(0, open) + "'" + key + "'" + d.substr(close + 1);
+}
+
 /// The document of a scene text; a SceneError for bad syntax (file:line:column).
 toml::table parse_document(const std::string_view text, const std::string& file) {
   try {
     return toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     throw SceneError::syntax(file, static_cast<int>(e.source().begin.line),
-                             static_cast<int>(e.source().begin.column), e.description());
+                             static_cast<int>(e.source().begin.column), description_of(text, e));
   }
 }
 
@@ -245,6 +341,10 @@ SceneDocument SceneDocument::from_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
+  if (ec == std::errc::too_many_symbolic_link_levels) {
+    throw SceneError(name, 0, "(file)", "a symlink loop (cannot be resolved: " + ec.message() + ")",
+                     "a readable scene file");
+  }
   if (ec || !std::filesystem::exists(status)) {
     throw SceneError(name, 0, "(file)", "not found", "a readable scene file");
   }

@@ -115,6 +115,29 @@ TEST(BadScenes, MissingFileAndDirectoryAreRefused) {
   EXPECT_NE(dir.err.find("(file) = not a regular file"), std::string::npos) << dir.err;
 }
 
+// @req R-SCENE-6 R-CLI-2
+// A scene path that is a symlink loop (a → b → a) is bad input (exit 2) named as a loop that
+// cannot be resolved, not as a missing file; a dangling link is still "not found".
+TEST(BadScenes, SymlinkLoopIsNamedAsSuch) {
+  const fs::path dir = fs::path(FLEXB_BINARY_DIR) / "bad-scene-links";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::create_symlink("loop-b.toml", dir / "loop-a.toml");
+  fs::create_symlink("loop-a.toml", dir / "loop-b.toml");
+  fs::create_symlink("no-such-target.toml", dir / "dangling.toml");
+  const auto loop = run_flexb({"scene-check", (dir / "loop-a.toml").string()});
+  EXPECT_EQ(loop.status, 2);
+  EXPECT_NE(loop.err.find("loop-a.toml: (file) = a symlink loop (cannot be resolved"),
+            std::string::npos)
+      << loop.err;
+  EXPECT_EQ(loop.err.find("not found"), std::string::npos) << loop.err;
+  const auto dangling = run_flexb({"scene-check", (dir / "dangling.toml").string()});
+  EXPECT_EQ(dangling.status, 2);
+  EXPECT_NE(dangling.err.find("dangling.toml: (file) = not found"), std::string::npos)
+      << dangling.err;
+  fs::remove_all(dir);
+}
+
 // @req R-INPUT-1
 // Every command that reads a scene takes --set (repeatable); scene-check prints the override;
 // a bad override value exits 2 with the file's message naming the override as its source.
