@@ -279,15 +279,23 @@ double observed_order(const std::span<const double> coarse, const std::span<cons
 
 namespace {
 
-/// The study's progress: item `index` of `total` (one reference per mesh, one run per method,
-/// mesh and tolerance), reported before each.
+/// The study's progress, reported before each item: reference `index` of `references` (one per
+/// mesh), then run `index` of `runs` (one per method, mesh and tolerance: the rows).
 struct StudyReporter {
   const ProgressSink& sink;
-  int total = 0;
+  int references = 0;
+  int runs = 0;
   int index = 0;
-  void operator()(const std::string& what) {
+  bool in_references = true;  ///< the kind of the last item reported
+  void reference(const std::string& what) { report(what, true); }
+  void run(const std::string& what) { report(what, false); }
+  void report(const std::string& what, const bool is_reference) {
+    if (is_reference != in_references) {
+      in_references = is_reference;
+      index = 0;
+    }
     if (sink) {
-      sink(StudyProgress{index, total, what});
+      sink(StudyProgress{index, is_reference ? references : runs, what, is_reference});
     }
     ++index;
   }
@@ -321,7 +329,7 @@ bool mesh_references(const StudySpec& spec, Meshes& meshes, StudyResult& result,
   const double steps_per_second = spec.reference_steps_per_period / result.time_scale;
   const long n_base = std::max(16L, static_cast<long>(std::ceil(0.25 * steps_per_second * span)));
   for (const int n : spec.elements) {
-    report("reference, " + std::to_string(n) + " elements");
+    report.reference(std::to_string(n) + " elements");
     const db::Model model(with_elements(spec.model, n));
     meshes.systems.emplace_back(model);
     meshes.initial.push_back(spec.initial(model));
@@ -432,7 +440,7 @@ StudyResult run_study(const StudySpec& spec, const ProgressSink& progress) {
   std::vector<std::vector<double>> tols;
   for (const Method m : spec.methods) {
     tols.push_back(tolerances(spec, m, result.time_scale));
-    report.total += n_meshes * spec.tolerances;
+    report.runs += n_meshes * static_cast<int>(tols.back().size());
   }
   Meshes meshes;
   if (!mesh_references(spec, meshes, result, report)) {
@@ -443,7 +451,7 @@ StudyResult run_study(const StudySpec& spec, const ProgressSink& progress) {
     const Method m = spec.methods[mi];
     for (std::size_t e = 0; e < spec.elements.size(); ++e) {
       for (const double tol : tols[mi]) {
-        report(std::string(to_string(m)) + ", " + std::to_string(spec.elements[e]) +
+        report.run(std::string(to_string(m)) + ", " + std::to_string(spec.elements[e]) +
                " elements, tolerance " + short_number(tol));
         result.rows.push_back(study_row(spec, meshes, result, m, e, tol));
       }

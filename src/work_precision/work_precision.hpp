@@ -124,11 +124,14 @@ struct StudyResult {
   std::string message;                     ///< why, when reference_failed
 };
 
-/// Progress of a study: called before each run (index from 0, of total).
+/// Progress of a study: called before each mesh's time reference and before each study run.
+/// index (from 0) and total count the items of one kind: the references (one per mesh) or the
+/// study runs (one per method, mesh and tolerance: the result's rows).
 struct StudyProgress {
   int index = 0;
   int total = 0;
-  std::string_view what;   ///< e.g. "reference, 8 elements" or "newmark-error, 4 elements, 1e-06"
+  std::string_view what;   ///< e.g. "8 elements" or "newmark-error, 4 elements, tolerance 1e-06"
+  bool reference = false;  ///< a mesh's time reference (else a study run)
 };
 using ProgressSink = std::function<void(const StudyProgress&)>;
 

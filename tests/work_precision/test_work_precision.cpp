@@ -379,20 +379,30 @@ TEST(WorkPrecision, FailuresAreReportedNotThrown) {
     return y;
   };
   EXPECT_THROW((void)wp::run_study(s), flexb::InvalidArgument);
-  // Progress: one call per run, references first.
-  s = tc1(0.05, {2});
-  s.methods = {wp::Method::newmark_constant};
-  int calls = 0;
-  std::string first;
+}
+
+// @req R-ACC-2
+// The progress counts as the result does: the references "k of <meshes>", then the study runs
+// "k of <rows>" (not one count of references and runs together, which ended at the rows plus
+// the meshes while the command then reported the rows).
+TEST(WorkPrecision, ProgressCountsTheRunsAsTheResultDoes) {
+  wp::StudySpec s = tc1(0.05, {2, 4});
+  s.methods = {wp::Method::newmark_constant, wp::Method::newmark_error};
+  std::vector<wp::StudyProgress> calls;
+  std::vector<std::string> what;
   const wp::StudyResult r = wp::run_study(s, [&](const wp::StudyProgress& p) {
-    if (calls == 0) {
-      first = p.what;
-    }
-    EXPECT_EQ(p.index, calls);
-    EXPECT_EQ(p.total, 1 + 5);
-    ++calls;
+    calls.push_back(p);
+    what.emplace_back(p.what);
   });
-  EXPECT_EQ(calls, 6);
-  EXPECT_EQ(first, "reference, 2 elements");
-  EXPECT_EQ(r.rows.size(), 5U);
+  ASSERT_EQ(r.rows.size(), 2U * 2U * 5U);
+  ASSERT_EQ(calls.size(), 2U + r.rows.size());
+  for (std::size_t k = 0; k < calls.size(); ++k) {
+    const bool reference = k < 2;
+    EXPECT_EQ(calls[k].reference, reference) << k;
+    EXPECT_EQ(calls[k].index, static_cast<int>(reference ? k : k - 2)) << k;
+    EXPECT_EQ(calls[k].total, reference ? 2 : static_cast<int>(r.rows.size())) << k;
+  }
+  EXPECT_EQ(what.front(), "2 elements");
+  EXPECT_EQ(what[2].rfind("newmark-constant, 2 elements, tolerance ", 0), 0U) << what[2];
+  EXPECT_EQ(calls.back().index + 1, calls.back().total);
 }
