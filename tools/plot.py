@@ -1,7 +1,15 @@
 #!/usr/bin/env python3
 """Plots of flexb's outputs (called by the flexb command; matplotlib, Agg backend).
 
-Usage: plot.py KIND CSV PNG [KIND CSV PNG ...]   (several plots, one start-up of matplotlib)
+Usage: plot.py [OPTION ...] KIND CSV PNG [KIND CSV PNG ...]
+  (several plots, one start-up of matplotlib; the options apply to every plot)
+Options:
+  --title TEXT    drawn above each plot (flexb passes the scene's title)
+  --marks FILE    loci: a CSV (label, U, type) of critical values, each marked on the U axis
+                  with its label (type divergence, coalescence or hopf)
+  --x-label TEXT  loci: the label of the U axis, with its unit
+  --y-unit TEXT   loci: the unit of the eigenvalues' real and imaginary parts
+Kinds:
   history         history.csv (t, L, tip_y, ...): tip deflection and L against time
   energy          history.csv (t, energy, ...): total energy against time
   loci            loci CSV (U, then pairs re_1, im_1, re_2, im_2, ...): eigenvalue loci,
@@ -18,7 +26,9 @@ Usage: plot.py KIND CSV PNG [KIND CSV PNG ...]   (several plots, one start-up of
                   quantity against the key (a logarithmic axis when the values are)
   sweep-map       map data of flexb sweep over two keys (key1, key2, then quantities): a heat
                   map of each quantity over the grid (blank where a point failed)
-The PNG is written to a temporary name and renamed, so a failed plot leaves no file.
+The PNG is written to a temporary name and renamed, so a failed plot leaves no file. Its
+text chunks record the title ("Title"), every axis label ("flexb-axes", "; "-separated) and the
+marks drawn ("flexb-marks": "label U=value type" each, "; "-separated).
 Exit status: 0 drawn, 1 bad data, 2 bad usage.
 """
 import csv
@@ -72,7 +82,38 @@ def energy(header, rows, fig):
     ax.grid(True, alpha=0.3)
 
 
-def loci(header, rows, fig):
+MARK_COLOURS = {"divergence": "tab:red", "coalescence": "tab:blue", "hopf": "tab:purple"}
+
+
+def read_marks(path):
+    """The critical values of a --marks CSV (label, U, type): [(label, U, type)]."""
+    if not path:
+        return []
+    header, rows = read(path)
+    il, iu, it = header.index("label"), header.index("U"), header.index("type")
+    return [(r[il], float(r[iu]), r[it]) for r in rows]
+
+
+def mark_axes(axes, marks, drawn):
+    """A dotted vertical line at each critical U on every axis, its label above the first (a
+    label close to the previous one is shifted right, so that none hides another); each mark
+    drawn is recorded in drawn."""
+    lo, hi = axes[0].get_xlim()
+    close = 0.015 * (hi - lo)
+    last, shift = None, 0
+    for label, U, kind in sorted(marks, key=lambda m: m[1]):
+        colour = MARK_COLOURS.get(kind, "grey")
+        for ax in axes:
+            ax.axvline(U, color=colour, linestyle=":", linewidth=1.0)
+        shift = shift + 1 if last is not None and U - last < close * (shift + 1) else 0
+        last = U if shift == 0 else last
+        axes[0].annotate(label, xy=(U, 1.0), xycoords=("data", "axes fraction"),
+                         xytext=(9 * shift, 2), textcoords="offset points", rotation=90,
+                         ha="center", va="bottom", fontsize="small", color=colour)
+        drawn.append(f"{label} U={U:.6g} {kind}")
+
+
+def loci(header, rows, fig, opts):
     U = column(header, rows, header[0])
     ax_re = fig.add_subplot(2, 1, 1)
     ax_im = fig.add_subplot(2, 1, 2, sharex=ax_re)
@@ -84,12 +125,17 @@ def loci(header, rows, fig):
         ax_re.plot(U, re, ".", markersize=2, label=name)
         ax_im.plot(U, im, ".", markersize=2)
     if labelled:
-        ax_re.legend(loc="best", fontsize="small", markerscale=4)
+        ax_re.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small",
+                     markerscale=4)
     ax_re.axhline(0.0, color="black", linewidth=0.8)
-    ax_re.set_ylabel("Re(eigenvalue)")
-    ax_re.set_title("Eigenvalue loci")
-    ax_im.set_ylabel("Im(eigenvalue)")
-    ax_im.set_xlabel("non-dimensional velocity U")
+    mark_axes([ax_re, ax_im], read_marks(opts.get("marks")), opts.setdefault("drawn", []))
+    unit = opts.get("y_unit") or "1/s"
+    ax_re.set_ylabel(f"Re(eigenvalue) [{unit}]")
+    fig.suptitle("Eigenvalue loci" + ("; critical values dotted: red divergence, blue "
+                                      "coalescence, purple Hopf" if opts.get("drawn") else ""),
+                 fontsize="medium")
+    ax_im.set_ylabel(f"Im(eigenvalue) [{unit}]")
+    ax_im.set_xlabel(opts.get("x_label") or "non-dimensional velocity U (–)")
     for ax in (ax_re, ax_im):
         ax.grid(True, alpha=0.3)
 
@@ -288,21 +334,40 @@ def sweep_map(header, rows, fig):
 KINDS = {"history": history, "energy": energy, "loci": loci,
          "work-precision": work_precision, "checks": checks, "balances": balances, "run": run,
          "sweep-curves": sweep_curves, "sweep-map": sweep_map}
-HEIGHTS = {"balances": 9.0, "run": 12.0}
+HEIGHTS = {"balances": 9.0, "run": 12.0, "loci": 7.0}
+
+
+OPTIONS = {"--title": "title", "--marks": "marks", "--x-label": "x_label", "--y-unit": "y_unit"}
 
 
 def main(argv):
-    jobs = [argv[i:i + 3] for i in range(1, len(argv), 3)]
+    opts = {}
+    args = argv[1:]
+    while len(args) >= 2 and args[0] in OPTIONS:
+        opts[OPTIONS[args[0]]] = args[1]
+        args = args[2:]
+    jobs = [args[i:i + 3] for i in range(0, len(args), 3)]
     if not jobs or any(len(j) != 3 or j[0] not in KINDS for j in jobs):
         print(__doc__, file=sys.stderr)
         return 2
     status = 0
     for kind, csv_path, png in jobs:
-        status = max(status, draw(kind, csv_path, png))
+        status = max(status, draw(kind, csv_path, png, dict(opts)))
     return status
 
 
-def draw(kind, csv_path, png):
+def metadata(fig, opts):
+    """The PNG's text chunks: the title, the axis labels, the marks drawn."""
+    axes = [t for ax in fig.axes for t in (ax.get_xlabel(), ax.get_ylabel()) if t]
+    text = {"flexb-axes": "; ".join(axes)}
+    if opts.get("title"):
+        text["Title"] = opts["title"]
+    if opts.get("drawn"):
+        text["flexb-marks"] = "; ".join(opts["drawn"])
+    return text
+
+
+def draw(kind, csv_path, png, opts):
     try:
         header, rows = read(csv_path)
         if not rows:
@@ -313,11 +378,18 @@ def draw(kind, csv_path, png):
                                           4.0 * (len(header) - 3) if kind == "sweep-map" else
                                           2.0))
         fig = plt.figure(figsize=(8.0, min(height, 45.0)))
-        KINDS[kind](header, rows, fig)
+        if kind == "loci":
+            loci(header, rows, fig, opts)
+        else:
+            KINDS[kind](header, rows, fig)
+        if opts.get("title"):
+            own = getattr(fig, "_suptitle", None)
+            own = own.get_text() if own is not None else ""
+            fig.suptitle(opts["title"] + (f"\n{own}" if own else ""))
         fig.tight_layout()
         tmp = os.path.join(os.path.dirname(os.path.abspath(png)),
                            "." + os.path.basename(png) + f".tmp-{os.getpid()}.png")
-        fig.savefig(tmp, dpi=120)
+        fig.savefig(tmp, dpi=120, metadata=metadata(fig, opts))
         plt.close(fig)
         os.replace(tmp, png)
     except (OSError, ValueError, IndexError) as e:

@@ -224,13 +224,22 @@ struct PlotJob {
   std::filesystem::path png;
 };
 
+/// What the plots of one call carry beside their data (each empty: none, or the kind's own).
+struct PlotLabels {
+  std::string title;            ///< drawn above every plot (the scene's title)
+  std::filesystem::path marks;  ///< loci: a CSV (label, U, type) of critical values to mark
+  std::string x_label;          ///< loci: the U axis's label with its unit
+  std::string y_unit;           ///< loci: the eigenvalues' unit
+};
+
 /// Draws each job's csv into its png (written atomically by the script) with tools/plot.py, in
-/// one Python process (matplotlib's start-up takes seconds). The interpreter is FLEXB_PYTHON
-/// from the environment, else the one found at configure time. A failure is returned, never
-/// thrown: a missing plot does not invalidate a result. Pre: jobs not empty.
-[[nodiscard]] PlotResult plot(std::span<const PlotJob> jobs);
+/// one Python process (matplotlib's start-up takes seconds), with labels on every plot. The
+/// interpreter is FLEXB_PYTHON from the environment, else the one found at configure time. A
+/// failure is returned, never thrown: a missing plot does not invalidate a result. Pre: jobs
+/// not empty.
+[[nodiscard]] PlotResult plot(std::span<const PlotJob> jobs, const PlotLabels& labels = {});
 /// One plot.
 [[nodiscard]] PlotResult plot(PlotKind kind, const std::filesystem::path& csv,
-                              const std::filesystem::path& png);
+                              const std::filesystem::path& png, const PlotLabels& labels = {});
 
 }  // namespace flexb::out

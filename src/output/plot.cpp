@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <spawn.h>
@@ -39,16 +40,37 @@ const char* to_string(const PlotKind kind) {
 }
 
 PlotResult plot(const PlotKind kind, const std::filesystem::path& csv,
-                const std::filesystem::path& png) {
+                const std::filesystem::path& png, const PlotLabels& labels) {
   const std::array<PlotJob, 1> job{PlotJob{kind, csv, png}};
-  return plot(job);
+  return plot(job, labels);
 }
 
-PlotResult plot(const std::span<const PlotJob> jobs) {
+namespace {
+
+/// tools/plot.py's options for labels (those not empty).
+void add_label_options(const PlotLabels& labels, std::vector<std::string>& args) {
+  const std::array<std::pair<const char*, std::string>, 4> options{{
+      {"--title", labels.title},
+      {"--marks", labels.marks.string()},
+      {"--x-label", labels.x_label},
+      {"--y-unit", labels.y_unit},
+  }};
+  for (const auto& [name, value] : options) {
+    if (!value.empty()) {
+      args.emplace_back(name);
+      args.push_back(value);
+    }
+  }
+}
+
+}  // namespace
+
+PlotResult plot(const std::span<const PlotJob> jobs, const PlotLabels& labels) {
   require(!jobs.empty(), "out::plot", "jobs.size()", 0.0, "at least one plot");
   const char* from_env = std::getenv("FLEXB_PYTHON");  // NOLINT(concurrency-mt-unsafe): read-only
   const std::string python = from_env != nullptr && *from_env != '\0' ? from_env : FLEXB_PYTHON;
   std::vector<std::string> args{python, FLEXB_PLOT_SCRIPT};
+  add_label_options(labels, args);
   for (const auto& j : jobs) {
     args.emplace_back(to_string(j.kind));
     args.push_back(j.csv.string());

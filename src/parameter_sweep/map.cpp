@@ -11,7 +11,8 @@
 namespace flexb::sweep {
 
 MapResult plot_map(const Grid& grid, const std::filesystem::path& csv,
-                   const std::vector<std::string>& quantities, const std::filesystem::path& png) {
+                   const std::vector<std::string>& quantities, const std::filesystem::path& png,
+                   const std::string& title) {
   const std::size_t n_axes = grid.axes().size();
   std::vector<std::size_t> picked;  // the axes of more than one value, then the quantities
   for (std::size_t j = 0; j < n_axes; ++j) {
@@ -60,8 +61,10 @@ MapResult plot_map(const Grid& grid, const std::filesystem::path& csv,
     text += row + "\n";
   }
   out::write_file_atomically(data, text);
-  const out::PlotResult r =
-      out::plot(n_keys == 1 ? out::PlotKind::sweep_curves : out::PlotKind::sweep_map, data, png);
+  out::PlotLabels labels;
+  labels.title = title;
+  const out::PlotResult r = out::plot(
+      n_keys == 1 ? out::PlotKind::sweep_curves : out::PlotKind::sweep_map, data, png, labels);
   std::error_code ignored;
   std::filesystem::remove(data, ignored);
   return {r.ok, r.message};

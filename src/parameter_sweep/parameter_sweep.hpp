@@ -131,14 +131,16 @@ struct Totals {
                          const Options& options);
 
 /// The map of one or two swept keys: curves of the numeric columns against the key (one key),
-/// a heat map of each (two keys), drawn from DIR/sweep.csv into png with tools/plot.py. Returns
-/// false with a message when the plot could not be drawn (never throws for that).
+/// a heat map of each (two keys), drawn from DIR/sweep.csv into png with tools/plot.py, title
+/// (the scene's) above it. Returns false with a message when the plot could not be drawn (never
+/// throws for that).
 struct MapResult {
   bool ok = false;
   std::string message;
 };
 [[nodiscard]] MapResult plot_map(const Grid& grid, const std::filesystem::path& csv,
                                  const std::vector<std::string>& quantities,
-                                 const std::filesystem::path& png);
+                                 const std::filesystem::path& png,
+                                 const std::string& title = {});
 
 }  // namespace flexb::sweep
