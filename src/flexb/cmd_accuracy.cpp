@@ -132,17 +132,21 @@ out::Json summary_json(const scene::Scene& s, const wp::StudySpec& spec,
 
 int run_accuracy(const AccuracyOptions& o) {
   const scene::Scene s = o.scene.read();
-  o.scene.refuse_as_output(o.analysis.plot_file(), "--plot");
-  const wp::StudySpec spec = study_spec(s, o);
   const std::filesystem::path dir(o.out);
+  const std::filesystem::path png = o.analysis.plot_target(dir, "work-precision.png");
+  if (!o.no_plot) {
+    o.scene.refuse_as_output(png.string(), "--plot");
+  }
+  const wp::StudySpec spec = study_spec(s, o);
   out::Progress progress(o.analysis.progress(), std::cerr);
   // SIGINT/SIGTERM: the study stops before its next run (Interrupted, exit 1); nothing is
   // written before the study ends.
   const StopSignals signals;
   const wp::StudyResult r = wp::run_study(spec, [&](const wp::StudyProgress& p) {
     throw_if_stopped("accuracy");
-    progress.update("accuracy: run " + std::to_string(p.index + 1) + " of " +
-                    std::to_string(p.total) + ": " + std::string(p.what));
+    progress.update(std::string("accuracy: ") + (p.reference ? "time reference " : "run ") +
+                    std::to_string(p.index + 1) + " of " + std::to_string(p.total) + ": " +
+                    std::string(p.what));
   });
   progress.finish();
   throw_if_stopped("accuracy");
@@ -182,12 +186,16 @@ int run_accuracy(const AccuracyOptions& o) {
               << ", " << ratio_elements << " elements) newmark-error needs "
               << out::format_double(std::round(ratio * 1000.0) / 1000.0) << " x its steps\n";
   }
+  print_written(dir / "work-precision.csv");
+  print_written(dir / "work-precision.json");
   if (!o.no_plot) {
-    const std::filesystem::path png =
-        o.analysis.plot_file().empty() ? dir / "work-precision.png"
-                                       : std::filesystem::path(o.analysis.plot_file());
-    const out::PlotResult p = out::plot(out::PlotKind::work_precision, dir / "work-precision.csv", png);
-    if (!p.ok) {
+    out::PlotLabels labels;
+    labels.title = plot_title(s);
+    const out::PlotResult p =
+        out::plot(out::PlotKind::work_precision, dir / "work-precision.csv", png, labels);
+    if (p.ok) {
+      print_written(png);
+    } else {
       std::cerr << "flexb accuracy: no plot (" << p.message << ")\n";
     }
   }
@@ -230,7 +238,9 @@ Registration register_accuracy(CLI::App& app) {
                   "Repeat each run until it has taken this much CPU time, s (default 0.02)")
       ->check(CLI::Range(0.0, 60.0));
   cmd->add_flag("--no-plot", opts->no_plot, "Do not draw work-precision.png");
-  opts->analysis.add_to(*cmd);
+  opts->analysis.add_to(
+      *cmd, "The plot (drawn unless --no-plot) into FILE, relative to --out unless absolute "
+            "(default work-precision.png)");
   set_example(*cmd, "flexb accuracy scenes/ch4-yuh-young-tc1.toml --out accuracy-tc1");
   return {cmd, [opts] { return run_accuracy(*opts); }};
 }

@@ -142,10 +142,12 @@ struct RowStats {
   long rows = 0;
 };
 
+/// The plots of --plot: history.png and energy.png (balances.png with --invariants) in the run
+/// directory; --plot=FILE one figure of them all (AnalysisOptions::plot_target).
 std::vector<out::PlotJob> plot_jobs(const RunOptions& o, const std::filesystem::path& csv) {
   const std::filesystem::path dir = csv.parent_path();
   if (!o.analysis.plot_file().empty()) {
-    return {{out::PlotKind::run, csv, o.analysis.plot_file()}};
+    return {{out::PlotKind::run, csv, o.analysis.plot_target(dir, "")}};
   }
   std::vector<out::PlotJob> jobs{{out::PlotKind::history, csv, dir / "history.png"},
                                  {out::PlotKind::energy, csv, dir / "energy.png"}};
@@ -274,11 +276,22 @@ out::Json summary_json(const scene::Scene& s, const integ::Options& options,
 }
 
 /// The plots of --plot, then the exit status: 1 with a message when the run stopped early.
-int finish(const RunOptions& o, const std::filesystem::path& csv_path, const integ::Summary& r) {
+int finish(const RunOptions& o, const scene::Scene& s, const std::filesystem::path& csv_path,
+           const integ::Summary& r) {
+  print_written(csv_path);
+  print_written(csv_path.parent_path() / "summary.json");
   if (o.analysis.plot()) {
-    const out::PlotResult p = out::plot(plot_jobs(o, csv_path));
+    out::PlotLabels labels;
+    labels.title = plot_title(s);
+    const std::vector<out::PlotJob> jobs = plot_jobs(o, csv_path);
+    const out::PlotResult p = out::plot(jobs, labels);
     if (!p.ok) {
       std::cerr << "flexb run: no plot: " << p.message << "\n";
+    }
+    for (const out::PlotJob& j : jobs) {
+      if (p.ok) {
+        print_written(j.png);
+      }
     }
   }
   if (r.status != integ::Status::completed) {
@@ -292,7 +305,11 @@ int finish(const RunOptions& o, const std::filesystem::path& csv_path, const int
 
 int run_run(const RunOptions& o) {
   const scene::Scene s = o.scene.read();
-  o.scene.refuse_as_output(o.analysis.plot_file(), "--plot");
+  if (o.analysis.plot()) {
+    for (const out::PlotJob& j : plot_jobs(o, std::filesystem::path(o.out) / "history.csv")) {
+      o.scene.refuse_as_output(j.png.string(), "--plot");
+    }
+  }
   scene::require_beam_scene(s, "flexb run", true);
   const bool free_tip = s.tip.support == scene::Support::free;
   if (o.invariants && !free_tip) {
@@ -337,7 +354,7 @@ int run_run(const RunOptions& o) {
   history.commit();  // the history up to where the run stopped, whatever its status
   out::write_file_atomically(dir / "summary.json",
                              summary_json(s, options, r, rows.stats()).dump() + "\n");
-  return finish(o, csv_path, r);
+  return finish(o, s, csv_path, r);
 }
 
 }  // namespace
@@ -360,7 +377,10 @@ Registration register_run(CLI::App& app) {
                      "Add the invariants of Sec. 2.2 to the history: P, dP/dt, EI Y_XXX(0), the "
                      "root reaction (4.7); Q, dQ/dt and its right-hand side (4.6); H_tt, dH_tt/dt "
                      "and its right-hand side (2.42)");
-        opts.analysis.add_to(cmd);
+        opts.analysis.add_to(
+            cmd, "Draw history.png and energy.png (balances.png with --invariants) into --out; "
+                 "--plot=FILE: one figure of them all into FILE (relative to --out unless "
+                 "absolute)");
       },
       run_run);
 }

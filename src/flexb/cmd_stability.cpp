@@ -136,18 +136,51 @@ void write_loci(const stab::Loci& loci, const std::filesystem::path& path, la::I
   file.commit();
 }
 
-/// The plot's file: --plot=FILE, else beside the loci file (its name with .png).
+/// The plot's file (AnalysisOptions::plot_target; no --out): --plot=FILE, else beside the loci
+/// file (its name with .png), else loci.png.
 std::filesystem::path plot_path(const StabilityOptions& o) {
-  if (!o.analysis.plot_file().empty()) {
-    return o.analysis.plot_file();
-  }
-  if (o.loci.empty()) {
-    throw InvalidArgument("flexb stability", "--plot", "given without a file name",
-                          "--loci FILE as well (the plot goes beside it, FILE with .png), or "
-                          "--plot=FILE.png");
+  if (!o.analysis.plot_file().empty() || o.loci.empty()) {
+    return o.analysis.plot_target({}, "loci.png");
   }
   std::filesystem::path p(o.loci);
   return p.replace_extension(".png");
+}
+
+/// The critical values as the plot marks them: label, U, type (the JSON's names).
+void write_marks(const std::vector<stab::CriticalValue>& critical, const std::filesystem::path& path) {
+  out::AtomicFile file(path);
+  out::CsvWriter csv(file.stream(), {"label", "U", "type"});
+  for (const stab::CriticalValue& e : critical) {
+    csv.row({e.name, e.U, stab::to_string(e.type)});
+  }
+  file.commit();
+}
+
+/// The loci plot into png: the tracked modes' eigenvalues (labels 1 … 2·modes), as Figs. 5.1–5.3
+/// draw them (the higher ones would set the scale of Im λ and hide them), each critical value
+/// marked with its label, the axes with their units, the scene's title above. The data go to
+/// scratch files beside the plot, removed after drawing. False (with a message) when no plot.
+bool draw_loci(const scene::Scene& s, const Study& st, const stab::StabilityResult& r,
+               const std::filesystem::path& png) {
+  std::filesystem::path data = png;
+  data.replace_extension(".plot-data.csv");
+  std::filesystem::path marks = png;
+  marks.replace_extension(".plot-marks.csv");
+  write_loci(r.loci, data, 2 * static_cast<la::Index>(st.sweep.modes));
+  write_marks(r.critical, marks);
+  out::PlotLabels labels;
+  labels.title = plot_title(s);
+  labels.marks = marks;
+  labels.x_label = s.is_pipe() ? "U = v·L·√(M/EI) (–, Eq. 5.25)" : "U = v·L·√(ρA/EI) (–, Eq. 5.12)";
+  labels.y_unit = s.is_pipe() ? "– (non-dimensional time)" : "1/s";
+  const out::PlotResult p = out::plot(out::PlotKind::loci, data, png, labels);
+  std::error_code ignored;
+  std::filesystem::remove(data, ignored);
+  std::filesystem::remove(marks, ignored);
+  if (!p.ok) {
+    std::cerr << "flexb stability: no plot written (" << p.message << ")\n";
+  }
+  return p.ok;
 }
 
 out::Json event_json(const stab::CriticalValue& e, const Study& st) {
@@ -219,6 +252,37 @@ void print_text(const scene::Scene& s, const Study& st, const stab::StabilityRes
   std::cout << (statics.empty() ? " none\n" : "\n");
 }
 
+/// The object of --json (docs/outputs.md).
+out::Json result_json(const scene::Scene& s, const Study& st, const stab::StabilityResult& r,
+                      const std::vector<double>& statics, const double cpu) {
+  out::Json j;
+  j.set("scene", s.file).set("title", s.title);
+  j.set("status", r.status == la::Status::success ? std::string("completed") : r.message);
+  j.set("family", st.family_name).set("elements", st.elements);
+  j.set("effects", out::Json::strings(s.effects.names()));
+  out::Json sweep;
+  sweep.set("U_min", st.sweep.U_begin).set("U_max", st.sweep.U_end);
+  if (!s.is_pipe()) {
+    sweep.set("frozen_L", s.stability->frozen_L).set("scene_U", st.scene_U);
+    sweep.set("speed_m_s_per_U", st.speed_per_U);
+    sweep.set("direction", s.stability->direction == scene::Direction::extrusion
+                               ? "extrusion"
+                               : "retraction");
+  }
+  sweep.set("modes_tracked", st.sweep.modes).set("eigenvalues", label_count(r));
+  sweep.set("searched", searched(st, r)).set("max_step", st.sweep.step);
+  sweep.set("tolerance", st.sweep.tolerance).set("samples", r.loci.U.size());
+  j.set("sweep", std::move(sweep));
+  out::Json critical{out::Json::Array{}};
+  for (const stab::CriticalValue& e : r.critical) {
+    critical.push(event_json(e, st));
+  }
+  j.set("critical", std::move(critical));
+  j.set("static_critical", out::Json::numbers(statics));
+  j.set("cpu_seconds", cpu);
+  return j;
+}
+
 int run_stability(const StabilityOptions& o) {
   const scene::Scene s = o.scene.read();
   const Study st = study_of(s, o.modes, o.step);
@@ -242,54 +306,22 @@ int run_stability(const StabilityOptions& o) {
   throw_if_stopped("stability");
   const double cpu = cpu_seconds() - cpu0;
 
+  std::vector<std::filesystem::path> written;
   if (!o.loci.empty()) {
     write_loci(r.loci, o.loci, 0);
+    written.emplace_back(o.loci);
   }
-  if (!png.empty()) {
-    // The plot shows the tracked modes' eigenvalues (labels 1 … 2·modes), as Figs. 5.1–5.3 do:
-    // the higher ones would set the scale of Im λ and hide them. Their data go to a scratch file
-    // beside the plot, removed after drawing.
-    std::filesystem::path scratch = png;
-    scratch.replace_extension(".plot-data.csv");
-    write_loci(r.loci, scratch, 2 * static_cast<la::Index>(st.sweep.modes));
-    const out::PlotResult p = out::plot(out::PlotKind::loci, scratch, png);
-    std::error_code ignored;
-    std::filesystem::remove(scratch, ignored);
-    if (!p.ok) {
-      std::cerr << "flexb stability: no plot written (" << p.message << ")\n";
-    }
+  if (!png.empty() && draw_loci(s, st, r, png)) {
+    written.push_back(png);
   }
-
   const bool ok = r.status == la::Status::success;
   if (o.json) {
-    out::Json j;
-    j.set("scene", s.file).set("title", s.title);
-    j.set("status", ok ? std::string("completed") : r.message);
-    j.set("family", st.family_name).set("elements", st.elements);
-    j.set("effects", out::Json::strings(s.effects.names()));
-    out::Json sweep;
-    sweep.set("U_min", st.sweep.U_begin).set("U_max", st.sweep.U_end);
-    if (!s.is_pipe()) {
-      sweep.set("frozen_L", s.stability->frozen_L).set("scene_U", st.scene_U);
-      sweep.set("speed_m_s_per_U", st.speed_per_U);
-      sweep.set("direction", s.stability->direction == scene::Direction::extrusion
-                                 ? "extrusion"
-                                 : "retraction");
-    }
-    sweep.set("modes_tracked", st.sweep.modes).set("eigenvalues", label_count(r));
-    sweep.set("searched", searched(st, r)).set("max_step", st.sweep.step);
-    sweep.set("tolerance", st.sweep.tolerance).set("samples", r.loci.U.size());
-    j.set("sweep", std::move(sweep));
-    out::Json critical{out::Json::Array{}};
-    for (const stab::CriticalValue& e : r.critical) {
-      critical.push(event_json(e, st));
-    }
-    j.set("critical", std::move(critical));
-    j.set("static_critical", out::Json::numbers(statics));
-    j.set("cpu_seconds", cpu);
-    std::cout << j.dump() << "\n";
+    std::cout << result_json(s, st, r, statics, cpu).dump() << "\n";
   } else if (ok) {
     print_text(s, st, r, statics);
+  }
+  for (const std::filesystem::path& f : written) {
+    print_written(f, o.json);
   }
   if (!ok) {
     std::cerr << "flexb stability: the sweep stopped: " << r.message << "\n";
@@ -322,7 +354,9 @@ Registration register_stability(CLI::App& app) {
   cmd->add_option("--step", opts->step,
                   "Largest sweep step in U (halved where eigenvalue matching is ambiguous)")
       ->check(CLI::Range(1e-6, 10.0));
-  opts->analysis.add_to(*cmd);
+  opts->analysis.add_to(
+      *cmd, "Draw the eigenvalue loci with each critical value marked: beside --loci (its name "
+            "with .png), else loci.png; --plot=FILE: into FILE");
   set_example(*cmd, "flexb stability scenes/ch5-table5.1-n10.toml --json --loci loci.csv "
                     "--plot");
   return {cmd, [opts] { return run_stability(*opts); }};

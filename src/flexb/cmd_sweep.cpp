@@ -226,15 +226,6 @@ Analysis analysis_of(const SweepOptions& o) {
           [count](const scene::Scene& s) { return modes_point(s, count); }};
 }
 
-std::filesystem::path map_path(const SweepOptions& o) {
-  const std::filesystem::path dir(o.out);
-  if (o.analysis.plot_file().empty()) {
-    return dir / "sweep.png";
-  }
-  const std::filesystem::path f(o.analysis.plot_file());
-  return f.is_absolute() ? f : dir / f;
-}
-
 int run_sweep(const SweepOptions& o) {
   std::vector<sweep::Axis> axes;
   for (const std::string& text : o.over) {
@@ -268,10 +259,11 @@ int run_sweep(const SweepOptions& o) {
                             : std::to_string(t.jobs) + " threads")
             << "\nwrote " << t.csv.string() << "\nwrote " << t.json.string() << "\n";
   if (o.analysis.plot()) {
-    const std::filesystem::path png = map_path(o);
-    const sweep::MapResult m = sweep::plot_map(grid, t.csv, a.quantities, png);
+    const std::filesystem::path png = o.analysis.plot_target(o.out, "sweep.png");
+    const sweep::MapResult m =
+        sweep::plot_map(grid, t.csv, a.quantities, png, plot_title(o.scene.read()));
     if (m.ok) {
-      std::cout << "wrote " << png.string() << "\n";
+      print_written(png);
     } else {
       std::cerr << "flexb sweep: no map: " << m.message << "\n";
     }
@@ -322,7 +314,9 @@ Registration register_sweep(CLI::App& app) {
         cmd.add_option("--frequencies", opts.frequencies,
                        "--what modes: frequencies per point (omega_k, rad/s)")
             ->check(CLI::Range(1, 100));
-        opts.analysis.add_to(cmd);
+        opts.analysis.add_to(
+            cmd, "Draw the map into --out/sweep.png; --plot=FILE: into FILE (relative to --out "
+                 "unless absolute)");
       },
       run_sweep);
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -255,12 +256,20 @@ const char* const kSources =
     "85(EM3), 67–94. The beam data the text lacks and the known defects of the text are in "
     "requirements/SRS.md (Sec. 5.3.1, Sec. 9).\n";
 
-void write_report(const std::vector<verify::Check>& checks, const std::filesystem::path& dir) {
+/// Writes the report into dir; returns the files written (report.md, checks.csv, checks.png).
+std::vector<std::filesystem::path> write_report(const std::vector<verify::Check>& checks,
+                                                const std::filesystem::path& dir) {
   write_checks_csv(checks, dir);
+  std::vector<std::filesystem::path> written{dir / "report.md", dir / "checks.csv"};
   std::string plot_note;
   if (!checks.empty()) {
+    out::PlotLabels labels;
+    labels.title = "Verification catalogue, " + version();
     const out::PlotResult p = out::plot(out::PlotKind::checks, dir / "checks.csv",
-                                        dir / "checks.png");
+                                        dir / "checks.png", labels);
+    if (p.ok) {
+      written.push_back(dir / "checks.png");
+    }
     plot_note = p.ok ? "![|computed - published| / tolerance for every check](checks.png)\n\n"
                      : "(plot unavailable: " + p.message + ")\n\n";
   }
@@ -304,6 +313,7 @@ void write_report(const std::vector<verify::Check>& checks, const std::filesyste
   md << "\n## Sources\n\n" << kSources << "\n## Tolerance reasons\n\n";
   notes.write(md);
   out::write_file_atomically(dir / "report.md", md.str());
+  return written;
 }
 
 int run_verify(const VerifyOptions& o) {
@@ -324,9 +334,9 @@ int run_verify(const VerifyOptions& o) {
     std::cout << summary_line(checks.size(), count(checks)) << "\n";
   }
   if (!o.report.empty()) {
-    write_report(checks, o.report);
-    std::cerr << "flexb verify: report written to "
-              << (std::filesystem::path(o.report) / "report.md").string() << "\n";
+    for (const std::filesystem::path& f : write_report(checks, o.report)) {
+      print_written(f, o.json);
+    }
   }
   return count(checks).fail == 0 ? kSuccess : kAnalysisSaysNo;
 }

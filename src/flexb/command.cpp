@@ -56,14 +56,24 @@ void throw_if_stopped(const std::string& command) {
   }
 }
 
-void AnalysisOptions::add_to(CLI::App& command) {
+void AnalysisOptions::add_to(CLI::App& command, const std::string& plot_help) {
   command.add_flag("-q,--quiet", quiet_,
                    "No progress line on standard error (otherwise: redrawn on a terminal, a plain "
                    "line every 10 s when standard error is a file)");
   plot_option_ = command
                      .add_option("--plot", plot_file_,
-                                 "Draw PNG plots beside the outputs (or to the file named)")
+                                 plot_help + "; the files written are printed (wrote FILE)")
+                     ->type_name("[FILE]")
                      ->expected(0, 1);
+}
+
+std::filesystem::path AnalysisOptions::plot_target(const std::filesystem::path& out_dir,
+                                                   const std::string& default_name) const {
+  if (plot_file_.empty()) {
+    return out_dir / default_name;
+  }
+  const std::filesystem::path file(plot_file_);
+  return file.is_absolute() || out_dir.empty() ? file : out_dir / file;
 }
 
 bool AnalysisOptions::plot() const { return plot_option_ != nullptr && plot_option_->count() > 0; }
@@ -114,6 +124,14 @@ CLI::Validator non_empty_path() {
 int print_result(const std::string& text) {
   std::cout << text << "\n";
   return kSuccess;
+}
+
+std::string plot_title(const scene::Scene& s) {
+  return s.title.empty() ? std::filesystem::path(s.file).filename().string() : s.title;
+}
+
+void print_written(const std::filesystem::path& file, const bool json) {
+  (json ? std::cerr : std::cout) << "wrote " << file.string() << "\n";
 }
 
 std::string version() { return std::string("flexb ") + FLEXB_VERSION + " (" + kBuildCommit + ")"; }

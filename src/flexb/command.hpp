@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <functional>
 #include <iosfwd>
 #include <memory>
@@ -44,13 +45,19 @@ struct Registration {
 /// (PNG plots beside the outputs, or to FILE).
 class AnalysisOptions {
 public:
-  /// Adds --quiet and --plot to command; the object must outlive parsing (own it with the
-  /// action, e.g. in a std::shared_ptr captured by the action).
-  void add_to(CLI::App& command);
+  /// Adds --quiet and --plot to command, plot_help saying where the command's plots go; the
+  /// object must outlive parsing (own it with the action, e.g. in a std::shared_ptr captured by
+  /// the action).
+  void add_to(CLI::App& command, const std::string& plot_help);
   [[nodiscard]] bool quiet() const noexcept { return quiet_; }
   [[nodiscard]] bool plot() const;
   /// The file named with --plot=FILE, empty for plain --plot (plots beside the outputs).
   [[nodiscard]] const std::string& plot_file() const noexcept { return plot_file_; }
+  /// Where the plot goes (the one convention of every command that plots): --plot=FILE gives
+  /// FILE, relative to out_dir (the command's --out, or the directory of its output file) when
+  /// FILE is relative and out_dir is not empty; plain --plot gives out_dir / default_name.
+  [[nodiscard]] std::filesystem::path plot_target(const std::filesystem::path& out_dir,
+                                                  const std::string& default_name) const;
   /// How the progress line is shown: off with --quiet, redrawn in place when stderr is a
   /// terminal, a plain line every 10 s otherwise.
   [[nodiscard]] out::ProgressMode progress() const;
@@ -90,6 +97,13 @@ void add_scene_argument(CLI::App& command, SceneInput& scene,
 /// Prints text and a newline on standard output; returns kSuccess (the end of every printing
 /// action).
 int print_result(const std::string& text);
+
+/// The title of a scene's plots: its title, else the scene file's name.
+[[nodiscard]] std::string plot_title(const scene::Scene& s);
+
+/// Names a file the command wrote: "wrote FILE" on standard output, on standard error when
+/// standard output carries one JSON object (--json).
+void print_written(const std::filesystem::path& file, bool json = false);
 
 /// The registration every subcommand writes, once: adds the subcommand `name` with its
 /// description, lets add_options(CLI::App&, Options&) declare its options on an Options object

@@ -10,9 +10,61 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <optional>
 #include <string>
 
 namespace {
+
+/// The names of the subcommands, "a, b, c".
+std::string command_names(const std::vector<flexb::cli::Registration>& commands) {
+  std::string names;
+  for (const auto& c : commands) {
+    names += (names.empty() ? "" : ", ") + c.command->get_name();
+  }
+  return names;
+}
+
+/// The subcommand called word, nullptr when there is none.
+const CLI::App* find_command(const std::vector<flexb::cli::Registration>& commands,
+                             const std::string& word) {
+  for (const auto& c : commands) {
+    if (c.command->get_name() == word) {
+      return c.command;
+    }
+  }
+  return nullptr;
+}
+
+/// What the first word argv[1] decides before parsing: `flexb help` prints what `flexb --help`
+/// prints, `flexb help <command>` what `flexb <command> --help` prints (exit 0); an unknown
+/// command (or `flexb help <unknown>`) is named with the list of commands (exit 2). Empty: a
+/// known command, to be parsed.
+std::optional<int> command_word(const CLI::App& app,
+                                const std::vector<flexb::cli::Registration>& commands,
+                                const int argc, char** argv) {
+  const std::string word(argv[1]);
+  const bool help = word == "help";
+  if (help && (argc == 2 || argv[2][0] == '-')) {  // flexb help, flexb help --help
+    std::cout << app.help();
+    return flexb::cli::kSuccess;
+  }
+  const std::string name = help ? std::string(argv[2]) : word;
+  const CLI::App* command = find_command(commands, name);
+  if (command == nullptr) {
+    std::cerr << "flexb: unknown command \"" << name << "\"; expected one of "
+              << command_names(commands) << " (flexb --help)\n";
+    return flexb::cli::kBadInput;
+  }
+  if (help) {
+    if (argc > 3) {
+      std::cerr << "flexb help: one command at most (flexb help " << name << ")\n";
+      return flexb::cli::kBadInput;
+    }
+    std::cout << command->help(app.get_name());
+    return flexb::cli::kSuccess;
+  }
+  return std::nullopt;
+}
 
 int run(const int argc, char** argv) {
   CLI::App app{"flexb: dynamics and stability of flexible extendible beams (after Stylianou 1993)",
@@ -20,25 +72,13 @@ int run(const int argc, char** argv) {
   app.set_version_flag("--version", flexb::cli::version());
   app.require_subcommand(1);
   app.footer("\nExample:\n  flexb scene-check scenes/example-retraction.toml\n"
-             "Run 'flexb <command> --help' for the options and an example of each command.\n" +
+             "Run 'flexb help <command>' (or 'flexb <command> --help') for the options and an example "
+             "of each command.\n" +
              std::string(flexb::cli::kDocumentsLine));
   const std::vector<flexb::cli::Registration> commands = flexb::cli::register_all(app);
   if (argc > 1 && argv[1][0] != '-') {  // a command word: help, or one of the subcommands
-    const std::string word(argv[1]);
-    if (word == "help") {
-      std::cout << app.help();
-      return flexb::cli::kSuccess;
-    }
-    std::string names;
-    bool known = false;
-    for (const auto& c : commands) {
-      known = known || c.command->get_name() == word;
-      names += (names.empty() ? "" : ", ") + c.command->get_name();
-    }
-    if (!known) {
-      std::cerr << "flexb: unknown command \"" << word << "\"; expected one of " << names
-                << " (flexb --help)\n";
-      return flexb::cli::kBadInput;
+    if (const std::optional<int> status = command_word(app, commands, argc, argv)) {
+      return *status;
     }
   }
   try {

@@ -15,6 +15,7 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using flexb::testing::contains;
 using flexb::testing::cut_from;
 using flexb::testing::replace_all;
 using flexb::testing::run_flexb;
@@ -94,8 +95,9 @@ TEST(FlexbAccuracy, WritesTheCsvTheSummaryAndThePlot) {
   }
 }
 
-// @req R-ACC-2
-// --methods restricts the study; --no-plot draws nothing; --plot=FILE puts the plot there.
+// @req R-ACC-2 R-CLI-17
+// --methods restricts the study; --no-plot draws nothing; --plot=FILE puts the plot there, a
+// relative FILE inside --out; the files written are named on standard output.
 TEST(FlexbAccuracy, MethodsAndPlotOptions) {
   const fs::path dir = work_dir("options");
   const fs::path scene = short_scene(dir);
@@ -111,9 +113,12 @@ TEST(FlexbAccuracy, MethodsAndPlotOptions) {
     const auto p = run_flexb({"accuracy", scene.string(), "--out", (dir / "b").string(),
                               "--elements", "2", "--methods", "newmark-error", "--min-cpu", "0",
                               "--reference-steps", "256",
-                              "--plot=" + (dir / "wp.png").string(), "--quiet"});
+                              "--plot=wp.png", "--quiet"});
     ASSERT_EQ(p.status, 0) << p.err;
-    EXPECT_TRUE(fs::exists(dir / "wp.png")) << p.err;
+    EXPECT_TRUE(fs::exists(dir / "b" / "wp.png")) << p.err;
+    for (const char* file : {"work-precision.csv", "work-precision.json", "wp.png"}) {
+      EXPECT_TRUE(contains(p.out, "wrote " + (dir / "b" / file).string() + "\n")) << p.out;
+    }
   }
 }
 

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using flexb::testing::contains;
@@ -34,6 +35,37 @@ TEST(FlexbCommand, VersionAndHelpWithExamples) {
     EXPECT_EQ(sh.status, 0) << sub;
     EXPECT_TRUE(contains(sh.out, "Example:\n  flexb " + std::string(sub))) << sh.out;
   }
+}
+
+// @req R-CLI-18
+// `flexb help` prints what `flexb --help` prints, `flexb help <command>` what `flexb <command>
+// --help` prints (exit 0); `flexb help nosuch` and `flexb nosuch` name the unknown command and
+// list the valid ones (exit 2), not CLI11's "A subcommand is required".
+TEST(FlexbCommand, HelpWord) {
+  const auto top = run_flexb({"--help"});
+  const auto help = run_flexb({"help"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_EQ(help.out, top.out);
+  EXPECT_TRUE(contains(help.out, "flexb help <command>")) << help.out;
+  for (const char* sub : {"run", "stability", "accuracy", "sweep", "verify", "modes",
+                          "scene-check"}) {
+    const auto own = run_flexb({sub, "--help"});
+    const auto word = run_flexb({"help", sub});
+    EXPECT_EQ(word.status, 0) << sub << ": " << word.err;
+    EXPECT_EQ(word.out, own.out) << sub;
+    EXPECT_TRUE(contains(word.out, "Example:\n  flexb " + std::string(sub))) << word.out;
+  }
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"help", "nosuch"}, {"nosuch"}, {"nosuch", "scenes/x.toml"}}) {
+    const auto bad = run_flexb(args);
+    EXPECT_EQ(bad.status, 2) << args.back();
+    EXPECT_TRUE(contains(bad.err, "unknown command \"nosuch\"")) << bad.err;
+    EXPECT_TRUE(contains(bad.err, "accuracy, modes, run, scene-check, stability, sweep, verify"))
+        << bad.err;
+    EXPECT_FALSE(contains(bad.err, "A subcommand is required")) << bad.err;
+  }
+  const auto two = run_flexb({"help", "run", "stability"});
+  EXPECT_EQ(two.status, 2);
 }
 
 // @req R-CLI-2
@@ -175,13 +207,15 @@ TEST(FlexbCommand, ModesPrintsTheNaturalFrequencies) {
   EXPECT_TRUE(contains(pipe.err, "flexb modes does not treat pipes")) << pipe.err;
 }
 
-// @req R-CLI-7
-// --quiet and --plot[=FILE] parse as the analysis commands need them.
+// @req R-CLI-7 R-CLI-17
+// --quiet and --plot[=FILE] parse as the analysis commands need them; the plot's file follows
+// the one convention (FILE relative to the output directory unless absolute, a default name
+// for plain --plot), and --help shows FILE as optional.
 TEST(FlexbCommand, AnalysisOptionsParse) {
   const auto parse = [](std::vector<std::string> args) {
     auto app = std::make_unique<CLI::App>("t");
     auto opts = std::make_shared<flexb::cli::AnalysisOptions>();
-    opts->add_to(*app);
+    opts->add_to(*app, "Draw");
     std::reverse(args.begin(), args.end());
     app->parse(args);
     return std::make_pair(std::move(app), opts);
@@ -197,6 +231,15 @@ TEST(FlexbCommand, AnalysisOptionsParse) {
   const auto file = parse({"--plot=out/loci.png"});
   EXPECT_TRUE(file.second->plot());
   EXPECT_EQ(file.second->plot_file(), "out/loci.png");
+  EXPECT_EQ(plain.second->plot_target("d", "x.png"), fs::path("d") / "x.png");
+  EXPECT_EQ(file.second->plot_target("d", "x.png"), fs::path("d/out/loci.png"));
+  EXPECT_EQ(file.second->plot_target({}, "x.png"), fs::path("out/loci.png"));
+  const auto absolute = parse({"--plot=/tmp/p.png"});
+  EXPECT_EQ(absolute.second->plot_target("d", "x.png"), fs::path("/tmp/p.png"));
+  const auto spaced = parse({"--plot", "p.png"});
+  EXPECT_EQ(spaced.second->plot_target("d", "x.png"), fs::path("d/p.png"));
+  EXPECT_TRUE(contains(none.first->help(), "--plot [FILE]")) << none.first->help();
+  EXPECT_TRUE(contains(none.first->help(), "the files written are printed")) << none.first->help();
   CLI::App app("x");
   flexb::cli::set_example(app, "flexb x");
   EXPECT_TRUE(contains(app.get_footer(), "Example:\n  flexb x"));

@@ -598,9 +598,10 @@ bool is_png(const fs::path& p) {
 }
 }  // namespace
 
-// @req R-OUT-6 R-CLI-7
+// @req R-OUT-6 R-CLI-7 R-CLI-17
 // --plot draws history.png and energy.png beside the outputs (balances.png with --invariants);
-// --plot=FILE draws one figure into FILE. Each is a PNG (its signature).
+// --plot=FILE draws one figure into FILE, a relative FILE inside --out. Each is a PNG (its
+// signature) whose title is the scene's; every file written is named on standard output.
 TEST(FlexbRun, PlotsArePngs) {
   if (!has_matplotlib()) {
     GTEST_SKIP() << "python3-matplotlib is not installed";
@@ -611,8 +612,15 @@ TEST(FlexbRun, PlotsArePngs) {
   const auto r = run_flexb(
       {"run", scene.string(), "--out", (dir / "out").string(), "--plot", "--invariants"});
   ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* file : {"history.csv", "summary.json", "history.png", "energy.png",
+                           "balances.png"}) {
+    EXPECT_TRUE(contains(r.out, "wrote " + (dir / "out" / file).string() + "\n")) << r.out;
+  }
   for (const char* png : {"history.png", "energy.png", "balances.png"}) {
     EXPECT_TRUE(is_png(dir / "out" / png)) << png << ": " << r.err;
+    EXPECT_TRUE(contains(slurp(dir / "out" / png),
+                         "Yuh & Young (1991) test case 1 (constant-velocity retraction)"))
+        << png << ": no title";
   }
   const fs::path one = dir / "one.png";
   const auto f =
@@ -620,6 +628,10 @@ TEST(FlexbRun, PlotsArePngs) {
   ASSERT_EQ(f.status, 0) << f.err;
   EXPECT_TRUE(is_png(one)) << f.err;
   EXPECT_FALSE(fs::exists(dir / "out2" / "history.png"));
+  const auto rel = run_flexb({"run", scene.string(), "--out", "out3", "--plot=one.png"}, dir);
+  ASSERT_EQ(rel.status, 0) << rel.err;
+  EXPECT_TRUE(is_png(dir / "out3" / "one.png")) << rel.err;
+  EXPECT_TRUE(contains(rel.out, "wrote out3/one.png\n")) << rel.out;
 }
 
 // @req R-CLI-10

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -254,18 +255,93 @@ TEST(FlexbStability, TextTable) {
   EXPECT_TRUE(contains(r.out, "static (Euler) values, K_eq singular: 4.0")) << r.out;
 }
 
+/// The text of the PNG text chunk "keyword" as matplotlib writes it (tEXt when the text is
+/// Latin-1, else iTXt uncompressed), or "(absent)".
+std::string png_text(const fs::path& png, const std::string& keyword) {
+  std::ifstream in(png, std::ios::binary);
+  std::stringstream all;
+  all << in.rdbuf();
+  const std::string data = all.str();
+  for (const auto& [type, header] : {std::pair<std::string, std::size_t>{"tEXt", 1},
+                                     std::pair<std::string, std::size_t>{"iTXt", 5}}) {
+    // length (4 bytes, big-endian), type, keyword, NUL (iTXt: flag, method, two NULs), text.
+    const std::size_t at = data.find(type + keyword + std::string(1, '\0'));
+    if (at == std::string::npos || at < 4) {
+      continue;
+    }
+    std::size_t length = 0;
+    for (std::size_t i = at - 4; i < at; ++i) {
+      length = (length << 8U) | static_cast<unsigned char>(data[i]);
+    }
+    const std::size_t text = at + 4 + keyword.size() + header;
+    const std::size_t end = at + 4 + length;
+    if (end >= text && end <= data.size()) {
+      return data.substr(text, end - text);
+    }
+  }
+  return "(absent)";
+}
+
+// @req R-STAB-20 R-CLI-17
+// The loci plot marks each critical value with its label as the JSON names it, at its U; its
+// axes carry their units (U non-dimensional, (5.12); the eigenvalues in 1/s) and its title is
+// the scene's (all read back from the PNG's text chunks, which tools/plot.py fills from what it
+// drew). With --json the files written are named on standard error, the JSON alone on standard
+// output; without --json on standard output. Plain --plot without --loci draws loci.png in
+// the working directory.
+TEST(FlexbStability, LociPlotMarksTheCriticalValuesWithUnitsAndTitle) {
+  const fs::path dir = fs::path(FLEXB_BINARY_DIR) / "stability-marks";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path scene = kScenes / "ch5-table5.1-n2.toml";
+  const fs::path loci = dir / "loci.csv";
+  const auto r = run_flexb({"stability", scene.string(), "--json", "--loci", loci.string(),
+                            "--plot"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("wrote"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.err, "wrote " + (dir / "loci.png").string() + "\n")) << r.err;
+  EXPECT_TRUE(contains(r.err, "wrote " + loci.string() + "\n")) << r.err;
+  const fs::path png = dir / "loci.png";
+  const std::string marks = png_text(png, "flexb-marks");
+  int marked = 0;
+  for (std::size_t at = r.out.find("\"label\": \""); at != std::string::npos;
+       at = r.out.find("\"label\": \"", at + 1)) {
+    const std::size_t b = at + 10;
+    const std::string label = r.out.substr(b, r.out.find('"', b) - b);  // with its primes
+    const std::size_t u = r.out.find("\"U\": ", b) + 5;
+    const std::size_t t = r.out.find("\"type\": \"", b) + 9;
+    std::ostringstream U;
+    U.precision(6);  // as tools/plot.py records it (%.6g)
+    U << std::strtod(r.out.c_str() + u, nullptr);
+    const std::string type = r.out.substr(t, r.out.find('"', t) - t);
+    EXPECT_TRUE(contains(marks, label + " U=" + U.str() + " " + type)) << label << ": " << marks;
+    ++marked;
+  }
+  EXPECT_GE(marked, 2) << r.out;
+  const std::string axes = png_text(png, "flexb-axes");
+  EXPECT_TRUE(contains(axes, "U = v·L·√(ρA/EI) (–, Eq. 5.12)")) << axes;
+  EXPECT_TRUE(contains(axes, "Re(eigenvalue) [1/s]")) << axes;
+  EXPECT_TRUE(contains(axes, "Im(eigenvalue) [1/s]")) << axes;
+  EXPECT_EQ(png_text(png, "Title"),
+            "Sec. 5.2.1, Table 5.1: constant-velocity extrusion, 2 elements");
+  for (const auto& f : fs::directory_iterator(dir)) {
+    EXPECT_NE(f.path().filename().string().front(), '.') << "temporary left: " << f.path();
+    EXPECT_FALSE(contains(f.path().filename().string(), "plot-")) << "scratch left: " << f.path();
+  }
+  const auto text = run_flexb({"stability", scene.string(), "--plot", "--quiet"}, dir);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_TRUE(contains(text.out, "\nwrote loci.png\n")) << text.out;
+  EXPECT_TRUE(fs::exists(dir / "loci.png"));
+}
+
 // @req R-STAB-16 R-CLI-2
-// Bad input: a scene without [stability], --plot without a file to put it beside, a zero step: exit status 2 and a message saying what was expected.
+// Bad input: a scene without [stability], a zero step: exit status 2 and a message saying what
+// was expected.
 TEST(FlexbStability, BadInputExitsTwo) {
   {
     const auto r = run_flexb({"stability", (kScenes / "ch4-yuh-young-tc1.toml").string()});
     EXPECT_EQ(r.status, 2) << r.out;
     EXPECT_TRUE(contains(r.err, "[stability]")) << r.err;
-  }
-  {
-    const auto r = run_flexb({"stability", (kScenes / "ch5-table5.1-n2.toml").string(), "--plot"});
-    EXPECT_EQ(r.status, 2);
-    EXPECT_TRUE(contains(r.err, "--loci")) << r.err;
   }
   {
     const auto r = run_flexb({"stability", (kScenes / "ch5-table5.1-n2.toml").string(), "--step",

@@ -69,7 +69,7 @@ TEST(FlexbSweep, StabilityThreadsMpiSerial) {
   EXPECT_EQ(std::strtod(c[7].c_str(), nullptr), U_stability) << csv;
 }
 
-// @req R-SWEEP-3 R-SWEEP-6
+// @req R-SWEEP-3 R-SWEEP-6 R-CLI-17
 // --what run on the suppression scene of Sec. 4.4, shortened (time.end by a one-value axis):
 // the ratio to the unperturbed run is exactly 1 at ε = 0; a heat map over ε and a logarithmic ω;
 // curves for one key with a one-value axis beside it.
@@ -92,8 +92,11 @@ TEST(FlexbSweep, RunLateRatioAndMap) {
     EXPECT_NE(line.find(",1,"), std::string::npos) << "late_ratio 1 at epsilon 0: " << line;
   }
   // The map is over the two keys of more than one value (time.end has one): --plot=FILE is
-  // relative to --out.
+  // relative to --out; it carries the scene's title and is named on standard output.
   EXPECT_TRUE(fs::exists(dir / "map.png")) << r.err;
+  EXPECT_NE(slurp(dir / "map.png").find("Vibration suppression, test case 1 (Sec. 4.4)"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("wrote " + (dir / "map.png").string() + "\n"), std::string::npos) << r.out;
   const fs::path two = fresh("run-map");
   const FlexbRun m = run_flexb({"sweep", (kScenes / "example-retraction.toml").string(), "--over",
                                 "time.end=0.02:0.02:1", "--over", "initial.tip_deflection=0.01:0.02:2",
