@@ -23,6 +23,7 @@ struct VerifyOptions {
   bool json = false;
   std::string report;
   int chapter = 0;  // 0: every chapter
+  AnalysisOptions analysis;  // --plot only (no progress line)
 };
 
 struct Counts {
@@ -203,8 +204,8 @@ class Footnotes {
   std::vector<std::string> reasons_;
 };
 
-void write_checks_csv(const std::vector<verify::Check>& checks, const std::filesystem::path& dir) {
-  out::AtomicFile csv(dir / "checks.csv");
+void write_checks_csv(const std::vector<verify::Check>& checks, const std::filesystem::path& path) {
+  out::AtomicFile csv(path);
   out::CsvWriter w(csv.stream(), {"id", "verdict", "published", "computed", "tolerance",
                                   "error_over_tolerance"});
   for (const auto& k : checks) {
@@ -256,17 +257,37 @@ const char* const kSources =
     "85(EM3), 67–94. The beam data the text lacks and the known defects of the text are in "
     "requirements/SRS.md (Sec. 5.3.1, Sec. 9).\n";
 
+/// The checks plot's title: the build.
+out::PlotLabels checks_labels() {
+  out::PlotLabels labels;
+  labels.title = "Verification catalogue, " + version();
+  return labels;
+}
+
+/// The checks plot of --plot outside a report: its data in a scratch file beside it, removed
+/// after drawing. False (with a message) when no plot.
+bool draw_checks(const std::vector<verify::Check>& checks, const std::filesystem::path& png) {
+  std::filesystem::path data = png;
+  data.replace_extension(".plot-data.csv");
+  write_checks_csv(checks, data);
+  const out::PlotResult p = out::plot(out::PlotKind::checks, data, png, checks_labels());
+  std::error_code ignored;
+  std::filesystem::remove(data, ignored);
+  if (!p.ok) {
+    std::cerr << "flexb verify: no plot (" << p.message << ")\n";
+  }
+  return p.ok;
+}
+
 /// Writes the report into dir; returns the files written (report.md, checks.csv, checks.png).
 std::vector<std::filesystem::path> write_report(const std::vector<verify::Check>& checks,
                                                 const std::filesystem::path& dir) {
-  write_checks_csv(checks, dir);
+  write_checks_csv(checks, dir / "checks.csv");
   std::vector<std::filesystem::path> written{dir / "report.md", dir / "checks.csv"};
   std::string plot_note;
   if (!checks.empty()) {
-    out::PlotLabels labels;
-    labels.title = "Verification catalogue, " + version();
     const out::PlotResult p = out::plot(out::PlotKind::checks, dir / "checks.csv",
-                                        dir / "checks.png", labels);
+                                        dir / "checks.png", checks_labels());
     if (p.ok) {
       written.push_back(dir / "checks.png");
     }
@@ -333,10 +354,20 @@ int run_verify(const VerifyOptions& o) {
     print_table(checks, std::cout);
     std::cout << summary_line(checks.size(), count(checks)) << "\n";
   }
+  std::vector<std::filesystem::path> written;
   if (!o.report.empty()) {
-    for (const std::filesystem::path& f : write_report(checks, o.report)) {
-      print_written(f, o.json);
+    written = write_report(checks, o.report);
+  }
+  if (o.analysis.plot() && !checks.empty()) {
+    // --plot: the report's own checks.png, or the plot where --plot=FILE says.
+    const std::filesystem::path png = o.analysis.plot_target(o.report, "checks.png");
+    if ((o.report.empty() || png != std::filesystem::path(o.report) / "checks.png") &&
+        draw_checks(checks, png)) {
+      written.push_back(png);
     }
+  }
+  for (const std::filesystem::path& f : written) {
+    print_written(f, o.json);
   }
   return count(checks).fail == 0 ? kSuccess : kAnalysisSaysNo;
 }
@@ -357,6 +388,10 @@ Registration register_verify(CLI::App& app) {
                   "(time integration runs, App. C), 5 (stability tables, App. F, G), 6 (the rotating "
                   "beam)")
       ->check(CLI::IsMember({3, 4, 5, 6}));
+  opts->analysis.add_plot_to(
+      *cmd, "Draw |computed - published| / tolerance of every check: checks.png in --report "
+            "(the report's own; drawn with --report anyway), else in the working directory; "
+            "--plot=FILE: into FILE (relative to --report unless absolute)");
   set_example(*cmd, "flexb verify --report out/verification");
   return {cmd, [opts] { return run_verify(*opts); }};
 }

@@ -60,6 +60,10 @@ void AnalysisOptions::add_to(CLI::App& command, const std::string& plot_help) {
   command.add_flag("-q,--quiet", quiet_,
                    "No progress line on standard error (otherwise: redrawn on a terminal, a plain "
                    "line every 10 s when standard error is a file)");
+  add_plot_to(command, plot_help);
+}
+
+void AnalysisOptions::add_plot_to(CLI::App& command, const std::string& plot_help) {
   plot_option_ = command
                      .add_option("--plot", plot_file_,
                                  plot_help + "; the files written are printed (wrote FILE)")

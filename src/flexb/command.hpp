@@ -49,6 +49,8 @@ public:
   /// object must outlive parsing (own it with the action, e.g. in a std::shared_ptr captured by
   /// the action).
   void add_to(CLI::App& command, const std::string& plot_help);
+  /// Adds --plot alone (a command without a progress line: verify).
+  void add_plot_to(CLI::App& command, const std::string& plot_help);
   [[nodiscard]] bool quiet() const noexcept { return quiet_; }
   [[nodiscard]] bool plot() const;
   /// The file named with --plot=FILE, empty for plain --plot (plots beside the outputs).

@@ -68,6 +68,35 @@ TEST(FlexbCommand, HelpWord) {
   EXPECT_EQ(two.status, 2);
 }
 
+// @req R-CLI-17
+// verify --plot follows the one convention: checks.png in the working directory, or the
+// report's own with --report; --plot=FILE relative to --report; with --json the files are named
+// on standard error. No scratch file is left.
+TEST(FlexbCommand, VerifyPlotConvention) {
+  const fs::path dir = fs::path(FLEXB_BINARY_DIR) / "verify-plot";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto plain = run_flexb({"verify", "--chapter", "3", "--plot"}, dir);
+  EXPECT_EQ(plain.status, 0) << plain.err;
+  EXPECT_TRUE(contains(plain.out, "\nwrote checks.png\n")) << plain.out;
+  EXPECT_TRUE(fs::exists(dir / "checks.png"));
+  const auto report = run_flexb({"verify", "--chapter", "3", "--report", "R", "--plot=p.png"}, dir);
+  EXPECT_EQ(report.status, 0) << report.err;
+  for (const char* f : {"report.md", "checks.csv", "checks.png", "p.png"}) {
+    EXPECT_TRUE(contains(report.out, "wrote R/" + std::string(f) + "\n")) << report.out;
+    EXPECT_TRUE(fs::exists(dir / "R" / f)) << f;
+  }
+  const fs::path absolute = dir / "abs.png";
+  const auto json = run_flexb({"verify", "--chapter", "3", "--json", "--plot=" + absolute.string()});
+  EXPECT_EQ(json.status, 0) << json.err;
+  EXPECT_TRUE(contains(json.err, "wrote " + absolute.string() + "\n")) << json.err;
+  EXPECT_FALSE(contains(json.out, "wrote")) << json.out;
+  EXPECT_TRUE(fs::exists(absolute));
+  for (const auto& f : fs::recursive_directory_iterator(dir)) {
+    EXPECT_FALSE(contains(f.path().filename().string(), "plot-data")) << f.path();
+  }
+}
+
 // @req R-CLI-2
 // Bad arguments are exit status 2 with a message; never a crash.
 TEST(FlexbCommand, BadArgumentsExitTwo) {
