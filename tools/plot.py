@@ -51,11 +51,17 @@ def read(path):
     return rows[0], rows[1:]
 
 
+def number(cell):
+    """A CSV number; an empty cell (a value not defined for the row, e.g. the energy with a
+    pinned tip, or an infinite ratio) is NaN, which matplotlib leaves undrawn."""
+    return float(cell) if cell.strip() else math.nan
+
+
 def column(header, rows, name):
     if name not in header:
         raise ValueError(f"column {name!r} missing (have: {', '.join(header)})")
     i = header.index(name)
-    return [float(r[i]) for r in rows]
+    return [number(r[i]) for r in rows]
 
 
 def history(header, rows, fig):
@@ -119,8 +125,8 @@ def loci(header, rows, fig, opts):
     ax_im = fig.add_subplot(2, 1, 2, sharex=ax_re)
     labelled = len(header) - 1 <= 24  # a legend for up to 12 eigenvalues (Figs. 5.1-5.3: 6)
     for j in range(1, len(header) - 1, 2):
-        re = [float(r[j]) for r in rows]
-        im = [float(r[j + 1]) for r in rows]
+        re = [number(r[j]) for r in rows]
+        im = [number(r[j + 1]) for r in rows]
         name = header[j].replace("re_", "lambda ") if labelled else None
         ax_re.plot(U, re, ".", markersize=2, label=name)
         ax_im.plot(U, im, ".", markersize=2)
@@ -195,7 +201,7 @@ def work_precision(header, rows, fig):
 def checks(header, rows, fig):
     ids = [r[header.index("id")] for r in rows]
     verdicts = [r[header.index("verdict")] for r in rows]
-    ratio = [float(r[header.index("error_over_tolerance")]) for r in rows]
+    ratio = [number(r[header.index("error_over_tolerance")]) for r in rows]
     # A log axis: exact agreement (ratio 0) is drawn at the axis floor, a non-finite ratio at the
     # ceiling, so every check has a visible bar.
     floor, ceiling = 1e-6, 1e4

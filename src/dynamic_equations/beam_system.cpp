@@ -225,9 +225,13 @@ void add_parts(const elem::ElementMatrices& em, const std::array<la::Index, 4>& 
 }  // namespace
 
 ModalResult natural_frequencies(const db::Model& model, const double L) {
-  if (model.effects().rotation) {
-    return frequencies(model, L, true);  // k5 − k3 is not a sum of semi-definite element terms
-  }
+  // The factored solve costs about 3× the dense one on small meshes, where the dense solve's
+  // round-off (~ε n⁴ relative to ω1: 3.5e-11 at 20 elements) is far below the mesh error
+  // (~h⁴: 1e-6 at 20 elements); it pays from a few tens of elements on.
+  constexpr int kFactoredFromElements = 24;
+  if (model.effects().rotation || model.n_elements() < kFactoredFromElements) {
+    return frequencies(model, L, true);  // with rotation, k5 − k3 is not a sum of semi-definite
+  }                                      // element terms
   const GramPencil p = gram_pencil(model, L);
   if (!p.ok) {
     return frequencies(model, L, true);

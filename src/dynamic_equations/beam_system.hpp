@@ -58,9 +58,9 @@ struct ModalResult {
 
 /// The natural frequencies of model at protruding length L (m). Pre: L finite > 0 and every
 /// element length > 0 at L (InvalidArgument). status numerical_issue when M is not positive
-/// definite or an eigenvalue is negative. Without rotation the pencil is solved factored
-/// (K = AᵀA from the element stiffnesses in the DOFs [y, l θ], la::gram_generalized_eigen), so
-/// ω1 keeps its digits on fine meshes (round-off ~ε n², not ε n⁴).
+/// definite or an eigenvalue is negative. Without rotation, from 24 elements on, the pencil is
+/// solved factored (K = AᵀA from the element stiffnesses in the DOFs [y, l θ],
+/// la::gram_generalized_eigen), so ω1 keeps its digits on fine meshes (round-off ~ε n², not ε n⁴).
 [[nodiscard]] ModalResult natural_frequencies(const db::Model& model, double L);
 
 /// The natural frequencies alone (ModalResult::modes empty), from the banded eigen-solver

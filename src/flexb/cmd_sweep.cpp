@@ -43,7 +43,8 @@ struct SweepOptions {
 constexpr double kLateFraction = 0.2;
 constexpr double kStabilityStep = 0.25;  // flexb stability's default largest step in U
 
-std::string cell(const double x) { return out::format_double(x); }
+/// A number cell; a value the analysis did not define (NaN, ±inf) is empty (docs/outputs.md).
+std::string cell(const double x) { return std::isfinite(x) ? out::format_double(x) : ""; }
 
 /// A text cell: quoted when it holds a comma (RFC 4180: labels such as U1,2).
 std::string text_cell(const std::string& s) {

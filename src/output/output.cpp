@@ -75,7 +75,9 @@ void write_file_atomically(const std::filesystem::path& path, const std::string_
 
 void CsvCell::write(std::ostream& out) const {
   if (const auto* x = std::get_if<double>(&value_)) {
-    out << format_double(*x);
+    if (std::isfinite(*x)) {  // no "nan" or "inf" in a file a user parses: an empty cell
+      out << format_double(*x);
+    }
     return;
   }
   const std::string_view s = std::get<std::string_view>(value_);

@@ -66,7 +66,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 
 // ---- CSV ------------------------------------------------------------------------------------
 
-/// One CSV cell: a number (written by format_double) or a text (quoted when it needs it).
+/// One CSV cell: a number (written by format_double; a non-finite number — a value that is
+/// not defined for the row — as an empty cell) or a text (quoted when it needs it).
 class CsvCell {
 public:
   CsvCell(const double x) : value_(x) {}

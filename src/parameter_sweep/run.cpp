@@ -68,7 +68,7 @@ detail::Computed compute_point(const Grid& grid, const BaseScene& base, const st
     r = {std::string("error: ") + e.what(), {}};
   }
   if (r.cells.empty()) {
-    r.cells.assign(n_cells, "nan");
+    r.cells.assign(n_cells, "");  // no result: empty cells (no "nan" in a CSV)
   }
   std::vector<std::string> cells;
   for (const double v : grid.values(p)) {

@@ -269,7 +269,7 @@ TEST(FlexbRun, StepCollapseIsAStatus) {
   const Csv h = read_csv(dir / "out" / "history.csv");
   ASSERT_EQ(h.rows.size(), 2U) << "t = 0 and the last accepted state";
   EXPECT_EQ(h.rows.back()[h.col("t")], json_number(summary, "t_reached"));
-  // The last row carries the step that reached it and its estimate, not nan (defect 11).
+  // The last row carries the step that reached it and its estimate, not nan.
   EXPECT_GT(h.rows.back()[h.col("dt")], 0.0);
   EXPECT_FALSE(contains(slurp(dir / "out" / "history.csv"), "nan"));
   EXPECT_EQ(listing(dir / "out"), (std::vector<std::string>{"history.csv", "summary.json"}));
@@ -555,9 +555,9 @@ TEST(FlexbRun, ErrorControlledGeneralizedAlphaRun) {
 }
 
 // @req R-INT-11 R-CLI-8
-// Defect 4 (the reproduction, shortened): test case 1's beam retracting from L0 = 0.02 m to
-// 1 mm under generalised-α with ρ∞ = 0 and error control (tolerance 1e-2, so a few hundred
-// steps). Newmark's error control keeps the energy at ~1 J there (measured 1.00 J, 390 884
+// A hard case (generalised-α reporting a wrong result as completed), shortened: test case 1's
+// beam retracting from L0 = 0.02 m to 1 mm under generalised-α with ρ∞ = 0 and error control
+// (tolerance 1e-2, so a few hundred steps). Newmark's error control keeps the energy at ~1 J there (measured 1.00 J, 390 884
 // steps: too long for a test); ρ∞ = 0 lets the accepted steps annihilate it (1e-20 J at the
 // end before the check). The run must end "unresolved-step" (exit 1) at its last good state,
 // not "completed"; over the first 5 ms (before the state is far below its peak) it completes.

@@ -91,7 +91,7 @@ TEST(AtomicFile, UnwritableTargetIsAnError) {
 }
 
 // @req R-OUT-2
-// Header and rows in RFC 4180 form; each row reaches the stream when row() returns (nothing is
+// Header and rows in RFC 4180 form, a non-finite number as an empty cell; each row reaches the stream when row() returns (nothing is
 // held back, so memory does not grow with the number of rows).
 TEST(CsvWriter, StreamsRowsWithQuoting) {
   std::ostringstream s;
@@ -103,9 +103,13 @@ TEST(CsvWriter, StreamsRowsWithQuoting) {
   EXPECT_EQ(s.str(), "method,t,note\nnewmark,0.1,plain\n\"a,b\",1,\"say \"\"hi\"\"\nbye\"\n");
   const std::string note = "m";
   w.row({note, std::int64_t{3}, std::nan("")});
-  EXPECT_EQ(w.rows(), 3U);
+  w.row({"x", INFINITY, -INFINITY});
+  EXPECT_EQ(w.rows(), 4U);
   EXPECT_EQ(w.columns(), 3U);
-  EXPECT_NE(s.str().find("m,3,nan\n"), std::string::npos);
+  // No "nan" or "inf" in a file a user parses: a number not defined for the row is empty.
+  EXPECT_NE(s.str().find("m,3,\nx,,\n"), std::string::npos) << s.str();
+  EXPECT_EQ(s.str().find("nan"), std::string::npos) << s.str();
+  EXPECT_EQ(s.str().find("inf"), std::string::npos) << s.str();
   EXPECT_THROW(w.row({1.0}), flexb::InvalidArgument);
   EXPECT_THROW(out::CsvWriter(s, {}), flexb::InvalidArgument);
 }

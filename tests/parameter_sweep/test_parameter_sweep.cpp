@@ -169,7 +169,7 @@ TEST(SweepRun, TableJsonAndFailingPoint) {
   ASSERT_EQ(lines.size(), 21U);
   const std::string text = read_text(dir / "sweep.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')), "beam.EI,axial.L0,point,status,omega_scale,label");
-  EXPECT_NE(text.find("10,2,19,error: toy failure at L0 = 2; EI = 10,nan,nan\n"),
+  EXPECT_NE(text.find("10,2,19,error: toy failure at L0 = 2; EI = 10,,\n"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("0.01,0.5,0,ok,"), std::string::npos);
