@@ -10,7 +10,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
 #include <string>
@@ -152,20 +151,29 @@ SymmetricEigenResult gram_generalized_eigen(const Matrix& a, const Matrix& m) {
     result.status = Status::numerical_issue;
     return result;
   }
-  const Matrix bt = llt.matrixL().solve(a.transpose());  // L⁻¹Aᵀ, n×r
-  const Eigen::BDCSVD<Matrix> svd(bt, Eigen::ComputeFullU);
-  if (svd.info() != Eigen::Success) {
-    result.status = Status::no_convergence;
+  Matrix bt = llt.matrixL().solve(a.transpose());  // L⁻¹Aᵀ, n×r (overwritten by dgesvd)
+  // LAPACK's dgesvd (Householder bidiagonalisation, implicit QR; Anderson et al. 1999): full U,
+  // no V. Each σ to ε σ_max absolutely, as any backward-stable SVD. (Eigen's BDCSVD gives the
+  // same, but its templates tripled this module's compile time.)
+  const Index n = m.rows();
+  const Index k = std::min(n, bt.cols());  // singular values, descending
+  Vector sigma(k);
+  Matrix u(n, n);
+  std::vector<double> superb(static_cast<std::size_t>(std::max<Index>(k - 1, 1)));
+  double no_vt = 0.0;
+  const lapack_int info = LAPACKE_dgesvd(
+      LAPACK_COL_MAJOR, 'A', 'N', static_cast<lapack_int>(n), static_cast<lapack_int>(bt.cols()),
+      bt.data(), static_cast<lapack_int>(n), sigma.data(), u.data(), static_cast<lapack_int>(n),
+      &no_vt, 1, superb.data());
+  if (info != 0) {
+    result.status = info > 0 ? Status::no_convergence : Status::numerical_issue;
     return result;
   }
-  const Index n = m.rows();
-  const Index k = svd.singularValues().size();  // min(n, r), descending
   result.eigenvalues = Vector::Zero(n);
   for (Index i = 0; i < k; ++i) {
-    const double s = svd.singularValues()(i);
-    result.eigenvalues(n - 1 - i) = s * s;
+    result.eigenvalues(n - 1 - i) = sigma(i) * sigma(i);
   }
-  result.eigenvectors = llt.matrixU().solve(svd.matrixU().rowwise().reverse());
+  result.eigenvectors = llt.matrixU().solve(u.rowwise().reverse());
   result.status = Status::success;
   return result;
 }

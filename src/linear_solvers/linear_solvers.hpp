@@ -1,8 +1,8 @@
 // Module: linear solvers.
 // Secret: which factorisations and eigen-solvers are used (Eigen's partial-pivot LU, LLᵀ,
-// GeneralizedSelfAdjointEigenSolver, SelfAdjointEigenSolver, BDCSVD, EigenSolver, the Padé
-// matrix exponential; LAPACK's banded LU gbtrf through LAPACKE) and how their numerical failure
-// is detected.
+// GeneralizedSelfAdjointEigenSolver, SelfAdjointEigenSolver, EigenSolver, the Padé
+// matrix exponential; LAPACK's banded LU gbtrf, the symmetric banded eigen-solver sbgv and the
+// SVD gesvd through LAPACKE) and how their numerical failure is detected.
 //
 // After Eigen: numerical failure is a returned Status, misuse (wrong dimensions, non-finite
 // input) is an InvalidArgument exception naming the offending value.
