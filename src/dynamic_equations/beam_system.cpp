@@ -279,6 +279,16 @@ BeamSystem::BeamSystem(db::Model model) : model_(std::move(model)) {
 
 FormResult BeamSystem::matrices(const double t, SystemMatrices& out) const {
   const db::AxialState state = model_.axial_state(t);
+  for (const db::RegionSpec& r : model_.regions()) {
+    // A region shortening as L grows (a nested beam's left part, L_B − L − L_E, (4.12)) has no
+    // elements left once L passes its reach: a status, not a broken precondition of the
+    // element matrices.
+    if (!(r.length_offset + r.length_per_L * state.L > 0.0)) {
+      return {FormStatus::numerical_failure,
+              "an element length reached 0: L(t) passed the nested beam's reach (the left "
+              "part's length L_B - L - L_E, Eq. (4.12), fell to 0)"};
+    }
+  }
   const FormedTerms f = assemble_impl(state, model_.rotation_state(t), true, &out, nullptr);
   if (f.status != la::Status::success) {
     return {FormStatus::numerical_failure,

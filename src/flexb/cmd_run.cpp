@@ -28,6 +28,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,13 @@ struct RunOptions {
   SceneInput scene;
   std::string out;
   bool invariants = false;
+  bool field = false;
   AnalysisOptions analysis;
 };
+
+/// The files a run writes into its directory (removed first when the directory is reused).
+const std::vector<std::string> kRunFiles{"history.csv", "summary.json", "field.csv",
+                                          "history.png", "energy.png", "balances.png"};
 
 /// summary.json's "status": "completed" or why not.
 const char* status_name(const integ::Status s) {
@@ -233,6 +239,37 @@ private:
   RowStats stats_;
 };
 
+/// Writes field.csv (--field): at each history row, every node of the beam from the root (node 0)
+/// to the tip, its distance X from the root, its deflection y and slope dy/dX (0 where the DOF
+/// is constrained). Rows are streamed, as the history's.
+class FieldRows {
+public:
+  FieldRows(const db::Model& model, std::ostream& out)
+      : model_(model), csv_(out, {"t", "node", "X", "y", "slope"}) {}
+
+  void write(const integ::State& st) {
+    const db::AxialState axial = model_.axial_state(st.t);
+    double X = 0.0;
+    node_row(st, 0, model_.elements().front().nodes[0], X);
+    for (int e = 0; e < model_.n_elements(); ++e) {
+      X += model_.kinematics(e, axial).l;
+      node_row(st, e + 1, model_.elements()[static_cast<std::size_t>(e)].nodes[1], X);
+    }
+  }
+
+private:
+  [[nodiscard]] double dof_value(const la::Vector& y, const int node, const int dof) const {
+    const la::Index f = model_.free_dof(model_.node_dof(node, dof));
+    return f < 0 ? 0.0 : y(f);
+  }
+  void node_row(const integ::State& st, const int index, const int node, const double X) {
+    csv_.row({st.t, index, X, dof_value(st.y, node, 0), dof_value(st.y, node, 1)});
+  }
+
+  const db::Model& model_;
+  out::CsvWriter csv_;
+};
+
 /// summary.json of a run (docs/outputs.md).
 out::Json summary_json(const scene::Scene& s, const integ::Options& options,
                        const integ::Summary& r, const RowStats& stats) {
@@ -279,6 +316,9 @@ out::Json summary_json(const scene::Scene& s, const integ::Options& options,
 int finish(const RunOptions& o, const scene::Scene& s, const std::filesystem::path& csv_path,
            const integ::Summary& r) {
   print_written(csv_path);
+  if (o.field) {
+    print_written(csv_path.parent_path() / "field.csv");
+  }
   print_written(csv_path.parent_path() / "summary.json");
   if (o.analysis.plot()) {
     out::PlotLabels labels;
@@ -321,6 +361,11 @@ int run_run(const RunOptions& o) {
                   "no [rotation] with --invariants (the balances of Sec. 2.2 are stated for a "
                   "wall at rest)");
   }
+  if (o.field && s.envelope) {
+    throw s.error("envelope", "a table",
+                  "no [envelope] with --field (field.csv is written for a beam protruding from "
+                  "a rigid wall; a nested beam's parts have no common X yet)");
+  }
   if (o.invariants && s.envelope) {
     throw s.error("envelope", "a table",
                   "no [envelope] with --invariants (the balances of Sec. 2.2 hold for a beam "
@@ -334,14 +379,25 @@ int run_run(const RunOptions& o) {
 
   const std::filesystem::path dir(o.out);
   const std::filesystem::path csv_path = dir / "history.csv";
+  // A reused directory: what an earlier run wrote there goes first (R-OUT-7).
+  (void)out::clear_outputs(dir, kRunFiles);
   const StopSignals signals;  // before the first file exists (tests wait for it)
   out::AtomicFile history(csv_path);
   HistoryRows rows(model, history.stream(), o.invariants, free_tip);
+  std::optional<out::AtomicFile> field_file;
+  std::optional<FieldRows> field;
+  if (o.field) {
+    field_file.emplace(dir / "field.csv");
+    field.emplace(model, field_file->stream());
+  }
   rows.stats().tip_start = inv::deflection(model, y0, rows.ends().right);
   out::Progress progress(o.analysis.progress(), std::cerr);
   progress.set_span(options.t_start, options.t_end);
   const integ::Sink sink = [&](const integ::Sample& x) {
     const double L = rows.write(x.state, x.dt, x.error_estimate);
+    if (field) {
+      field->write(x.state);
+    }
     progress.update(x.state.t, L, x.dt, x.steps);
   };
   const integ::Summary r = integ::integrate(
@@ -350,8 +406,14 @@ int run_run(const RunOptions& o) {
   if (r.status != integ::Status::completed && r.steps > 0 && r.final_state.t > rows.stats().last_t) {
     // The last accepted state, where the run stopped, with the step that reached it.
     (void)rows.write(r.final_state, r.last_dt, r.last_error);
+    if (field) {
+      field->write(r.final_state);
+    }
   }
   history.commit();  // the history up to where the run stopped, whatever its status
+  if (field_file) {
+    field_file->commit();
+  }
   out::write_file_atomically(dir / "summary.json",
                              summary_json(s, options, r, rows.stats()).dump() + "\n");
   return finish(o, s, csv_path, r);
@@ -377,6 +439,9 @@ Registration register_run(CLI::App& app) {
                      "Add the invariants of Sec. 2.2 to the history: P, dP/dt, EI Y_XXX(0), the "
                      "root reaction (4.7); Q, dQ/dt and its right-hand side (4.6); H_tt, dH_tt/dt "
                      "and its right-hand side (2.42)");
+        cmd.add_flag("--field", opts.field,
+                     "Also write DIR/field.csv: every node (root 0 to tip) at every history row "
+                     "(t, node, X, y, slope)");
         opts.analysis.add_to(
             cmd, "Draw history.png and energy.png (balances.png with --invariants) into --out; "
                  "--plot=FILE: one figure of them all into FILE (relative to --out unless "

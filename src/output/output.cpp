@@ -4,11 +4,13 @@
 #include "contracts/contracts.hpp"
 
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <system_error>
 
+#include <signal.h>
 #include <unistd.h>
 
 namespace flexb::out {
@@ -69,6 +71,60 @@ void write_file_atomically(const std::filesystem::path& path, const std::string_
   AtomicFile file(path);
   file.stream().write(content.data(), static_cast<std::streamsize>(content.size()));
   file.commit();
+}
+
+namespace {
+
+/// The pid of a temporary "<prefix><digits>", or 0 when the name is not one.
+pid_t temporary_pid(const std::string& name, const std::string& prefix) {
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) {
+    return 0;
+  }
+  pid_t pid = 0;
+  for (std::size_t i = prefix.size(); i < name.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9' || pid > 100'000'000) {
+      return 0;
+    }
+    pid = static_cast<pid_t>(pid * 10 + (name[i] - '0'));
+  }
+  return pid;
+}
+
+bool is_running(const pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
+
+void remove_file(const std::filesystem::path& path, std::vector<std::filesystem::path>& removed) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ec))) {
+    return;  // absent, a directory or a link: not a file a command wrote
+  }
+  if (!std::filesystem::remove(path, ec) || ec) {
+    throw OutputError("cannot remove the earlier " + path.string() + ": " + ec.message());
+  }
+  removed.push_back(path);
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> clear_outputs(const std::filesystem::path& dir,
+                                                 const std::vector<std::string>& names) {
+  std::vector<std::filesystem::path> removed;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    return removed;
+  }
+  for (const std::string& name : names) {
+    remove_file(dir / name, removed);
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    for (const std::string& name : names) {
+      const pid_t pid = temporary_pid(file, "." + name + ".tmp-");
+      if (pid > 0 && pid != ::getpid() && !is_running(pid)) {
+        remove_file(entry.path(), removed);
+      }
+    }
+  }
+  return removed;
 }
 
 // ---- CSV ------------------------------------------------------------------------------------

@@ -64,6 +64,14 @@ private:
 /// Writes content to path atomically (AtomicFile). Throws OutputError.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
+/// Before a command writes the files names into dir again: removes each dir/name that is a
+/// regular file (what an earlier run wrote, so that none is left stale beside the new ones)
+/// and every temporary "<dir>/.<name>.tmp-<pid>" of a process that no longer runs (left by a
+/// run killed outright). Returns the paths removed; nothing when dir does not exist. Throws
+/// OutputError when a file cannot be removed.
+[[nodiscard]] std::vector<std::filesystem::path> clear_outputs(
+    const std::filesystem::path& dir, const std::vector<std::string>& names);
+
 // ---- CSV ------------------------------------------------------------------------------------
 
 /// One CSV cell: a number (written by format_double; a non-finite number — a value that is

@@ -81,7 +81,11 @@ std::string show(const toml::node& n) {
     return std::to_string(i->get());
   }
   if (const auto* f = n.as_floating_point()) {
-    return shortest(f->get());
+    std::string text = shortest(f->get());
+    if (text.find_first_of(".eEn") == std::string::npos) {
+      text += ".0";  // 4.0 is a float: shown as one, not as the integer 4
+    }
+    return text;
   }
   if (const auto* b = n.as_boolean()) {
     return b->get() ? "true" : "false";
@@ -323,7 +327,7 @@ int TableReader::count(const toml::table& t, const std::string_view tname,
   if (n == nullptr) {
     missing(join(tname, key), line_of(t), expected);
   }
-  if (n->is_floating_point()) {  // 4.0 shows as "4": say why it is refused
+  if (n->is_floating_point()) {  // 4.0: say why it is refused
     fail(join(tname, key), *n, show(*n) + " (a floating-point number)",
          expected + ", written without a decimal point");
   }

@@ -416,6 +416,22 @@ TEST(CiGates, GateDefinitionsAreNotWeakened) {
                        "add_test(NAME uses_relation"));
 }
 
+// @req NFR-CI-2
+// The part of the CI budget a test can check: every run of tools/check ends — also when a gate
+// fails (an EXIT trap) — with the table of each step's wall and CPU seconds and the final line
+// the fit criterion reads, and .ci/run hands tools/setup's seconds to it. (The budget itself,
+// under 1,200 s on the 2-core CI machine, is read from each CI run's log.)
+TEST(CiGates, EveryRunEndsWithItsStepTable) {
+  const std::string check = read(kSource / "tools" / "check");
+  EXPECT_TRUE(contains(check, "trap timing_table EXIT"));
+  EXPECT_TRUE(contains(check, "\"step\" \"wall s\" \"CPU s\""));
+  EXPECT_TRUE(contains(check, "tools/check: all gates passed in"));
+  EXPECT_TRUE(contains(check, "FLEXB_SETUP_SECONDS"));
+  const std::string ci = read(kSource / ".ci" / "run");
+  EXPECT_TRUE(contains(ci, "FLEXB_SETUP_SECONDS=")) << ci;
+  EXPECT_TRUE(contains(ci, "bash tools/check")) << ci;
+}
+
 // @req NFR-PORT-1
 TEST(Portability, DependenciesAreDebianPackagesOnly) {
   // Every find_package must name a dependency that tools/setup installs from Debian.

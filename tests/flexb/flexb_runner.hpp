@@ -176,7 +176,8 @@ inline Csv read_csv(const std::filesystem::path& p) {
     std::vector<double> row;
     row.reserve(cells.size());
     for (const auto& x : cells) {
-      row.push_back(std::strtod(x.c_str(), nullptr));
+      // An empty cell is a value not defined for the row (docs/outputs.md): NaN.
+      row.push_back(x.empty() ? std::nan("") : std::strtod(x.c_str(), nullptr));
     }
     c.rows.push_back(row);
   }

@@ -65,6 +65,37 @@ TEST(FlexbNested, RunWritesBothTips) {
   EXPECT_TRUE(contains(refused.err, "envelope")) << refused.err;
 }
 
+// The nested beam's reach (Fig. 4.20): the left part's length L_B − L − L_E (4.12) is used up
+// when L(t) passes L_B − L_E = 1.4 m. Simulation 1's beam extended by c = 1.5 m instead of 0.7 m
+// (L = 1.85 m at τ = 1.2 s) under a constant 1 ms step, undamped (no eigen-solve per step): the
+// run ends "system-failure" (exit 1) with the history written up to its last good state, where
+// L < 1.4 m, and the message names the left part — not an internal error or bad input (exit 2).
+// @req R-NEST-4
+TEST(FlexbNested, LeftPartUsedUpIsAStatus) {
+  const fs::path dir = test_dir("reach");
+  std::string text = shipped_scene("ch4-nested-stiff.toml");
+  const std::size_t damping = text.find("[damping]");
+  ASSERT_NE(damping, std::string::npos);
+  text.erase(damping, text.find("[initial]") - damping);
+  const std::size_t tolerance = text.find("tolerance =");  // the error control's, not used here
+  ASSERT_NE(tolerance, std::string::npos);
+  text.erase(tolerance, text.find('\n', tolerance) - tolerance);
+  const fs::path scene = dir / "reach.toml";
+  std::ofstream(scene) << text;
+  const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string(), "-q",
+                            "--set", "axial.c=1.5", "--set", "time.step=constant", "--set",
+                            "time.dt=1e-3"});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "could not be formed")) << r.err;
+  EXPECT_TRUE(contains(r.err, "left part")) << r.err;
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  EXPECT_EQ(json_string(summary, "status"), "system-failure");
+  const Csv h = read_csv(dir / "out" / "history.csv");
+  ASSERT_GE(h.rows.size(), 100U) << "the run went most of the way";
+  EXPECT_LT(h.rows.back()[h.col("L")], 1.4);
+  EXPECT_GT(h.rows.back()[h.col("L")], 1.3) << "it stopped near the reach, not at the start";
+}
+
 // `flexb accuracy` on a nested scene: the study refines every region (2 and 4 elements per
 // region) and completes with an error for each run; the constant step's error falls as the
 // step is halved (Newmark is second order: each halving divides the time error by about 4,

@@ -85,21 +85,27 @@ const std::vector<std::string> kSummaryKeys{
 
 }  // namespace
 
-// @req R-CLI-8 R-INT-7 R-OUT-2 R-OUT-1
+// @req R-CLI-8 R-INT-7 R-OUT-2 R-OUT-1 R-OUT-7
 // A short test case 1: history.csv has the contract's header, a row at t = 0, one at exactly
 // each multiple of output_interval and the end; summary.json has every key of
-// the contract; the directory holds exactly the two files (no temporary left).
+// the contract; the directory holds exactly the two files (no temporary left), beside a file of
+// the user's: the plots an earlier run left there are gone.
 TEST(FlexbRun, WritesTheStreamedHistoryAndTheSummary) {
   const fs::path dir = test_dir("history");
   const double end = 0.05;
   const double interval = 1e-3;
   const fs::path scene = scene_copy(dir, "ch4-yuh-young-tc1.toml",
                                     {{"end", "0.05"}, {"output_interval", "1.0e-3"}});
+  fs::create_directories(dir / "out");
+  for (const char* earlier : {"balances.png", "energy.png", "mine.txt"}) {
+    std::ofstream(dir / "out" / earlier) << "from an earlier run";
+  }
   const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string()});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << "no progress line in a run shorter than 10 s when stderr is "
                                   "not a terminal: " << r.err;
-  EXPECT_EQ(listing(dir / "out"), (std::vector<std::string>{"history.csv", "summary.json"}));
+  EXPECT_EQ(listing(dir / "out"),
+            (std::vector<std::string>{"history.csv", "mine.txt", "summary.json"}));
 
   const Csv h = read_csv(dir / "out" / "history.csv");
   EXPECT_EQ(h.header, (std::vector<std::string>{"t", "L", "tip_y", "energy", "dt",
@@ -133,6 +139,38 @@ TEST(FlexbRun, WritesTheStreamedHistoryAndTheSummary) {
   EXPECT_EQ(h.rows.front()[h.col("tip_y")], 0.024);
   // L = L0 + v t exactly up to round-off of the profile's evaluation.
   EXPECT_NEAR(h.rows.back()[h.col("L")], 0.525 - 0.1145 * end, 1e-14);
+}
+
+// @req R-OUT-8
+// --field on a short test case 1 (4 elements, a row every 1 ms): per history row the 5 nodes
+// from the clamped root (X = 0, y = 0, slope 0 exactly) to the tip, at X = L(t) (the sum of the
+// element lengths: round-off of 4 additions, 1e-15 m) with the history's tip_y (the same DOF
+// value, written by the same shortest round-trip formatter: equal).
+TEST(FlexbRun, FieldWritesEveryNodeAtEveryRow) {
+  const fs::path dir = test_dir("field");
+  const fs::path scene = scene_copy(dir, "ch4-yuh-young-tc1.toml", {{"end", "0.01"}});
+  const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string(), "--field"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "wrote " + (dir / "out" / "field.csv").string())) << r.out;
+  const Csv h = read_csv(dir / "out" / "history.csv");
+  const Csv f = read_csv(dir / "out" / "field.csv");
+  EXPECT_EQ(f.header, (std::vector<std::string>{"t", "node", "X", "y", "slope"}));
+  ASSERT_EQ(f.rows.size(), 5 * h.rows.size());
+  for (std::size_t k = 0; k < h.rows.size(); ++k) {
+    const std::vector<double>& root = f.rows[5 * k];
+    const std::vector<double>& tip = f.rows[5 * k + 4];
+    EXPECT_EQ(root[f.col("t")], h.rows[k][h.col("t")]);
+    EXPECT_EQ(root[f.col("node")], 0.0);
+    EXPECT_EQ(root[f.col("X")], 0.0);
+    EXPECT_EQ(root[f.col("y")], 0.0);
+    EXPECT_EQ(root[f.col("slope")], 0.0);
+    EXPECT_EQ(tip[f.col("node")], 4.0);
+    EXPECT_NEAR(tip[f.col("X")], h.rows[k][h.col("L")], 1e-15) << "row " << k;
+    EXPECT_EQ(tip[f.col("y")], h.rows[k][h.col("tip_y")]) << "row " << k;
+  }
+  // Without --field no field.csv, and a reused directory loses the earlier one (R-OUT-7).
+  ASSERT_EQ(run_flexb({"run", scene.string(), "--out", (dir / "out").string()}).status, 0);
+  EXPECT_FALSE(fs::exists(dir / "out" / "field.csv"));
 }
 
 // @req R-INT-9 R-CLI-8
@@ -218,7 +256,7 @@ TEST(FlexbRun, ZeroTipMassIsNoTipMass) {
 // over 0.02 s needs 2e298 steps, more than time.max_steps (default 10⁷): refused at the start
 // with exit 2 naming the key, before any file is written. time.max_steps = 50 with the
 // adaptive step stops with "budget-exceeded" after 50 steps, exit 1, both files final.
-TEST(FlexbRun, Defect1StepBudgetRefusesAndStops) {
+TEST(FlexbRun, StepBudgetRefusesAndStops) {
   const fs::path dir = test_dir("budget");
   const fs::path tiny = scene_copy(dir, "ch4-yuh-young-tc1.toml",
                                    {{"end", "0.02"}, {"step", "\"constant\""}, {"dt", "1.0e-300"}});
@@ -245,7 +283,7 @@ TEST(FlexbRun, Defect1StepBudgetRefusesAndStops) {
 
 // @req R-CLI-12
 // Regression (hard case 11): --out "" is refused (exit 2), not the current directory.
-TEST(FlexbRun, Defect11EmptyOutIsRefused) {
+TEST(FlexbRun, EmptyOutIsRefused) {
   const fs::path dir = test_dir("empty-out");
   const fs::path scene = scene_copy(dir, "ch4-yuh-young-tc1.toml", {{"end", "0.01"}});
   const auto r = run_flexb({"run", scene.string(), "--out", ""}, dir);
@@ -430,7 +468,7 @@ TEST(FlexbStability, InterruptWritesNothing) {
   }
 }
 
-// @req R-CLI-2 R-CLI-8
+// @req R-CLI-2 R-CLI-8 R-OUT-8
 // Bad arguments and scenes flexb run cannot integrate: exit 2 with a message naming the cause.
 TEST(FlexbRun, BadInputExitsTwo) {
   const fs::path dir = test_dir("bad");
@@ -448,6 +486,11 @@ TEST(FlexbRun, BadInputExitsTwo) {
                                (dir / "pipe").string()});
   EXPECT_EQ(pipe.status, 2);
   EXPECT_TRUE(contains(pipe.err, "pipe")) << pipe.err;
+  const auto nested_field = run_flexb({"run", (kScenes / "ch4-nested-stiff.toml").string(),
+                                       "--out", (dir / "nested").string(), "--field"});
+  EXPECT_EQ(nested_field.status, 2);
+  EXPECT_TRUE(contains(nested_field.err, "--field")) << nested_field.err;
+  EXPECT_FALSE(fs::exists(dir / "nested")) << "refused before anything is written";
   const fs::path no_time = dir / "no-time.toml";
   std::ofstream(no_time) << "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n"
                             "[axial]\nprofile = \"polynomial\"\nL0 = 1.0\n";
@@ -561,7 +604,7 @@ TEST(FlexbRun, ErrorControlledGeneralizedAlphaRun) {
 // steps: too long for a test); ρ∞ = 0 lets the accepted steps annihilate it (1e-20 J at the
 // end before the check). The run must end "unresolved-step" (exit 1) at its last good state,
 // not "completed"; over the first 5 ms (before the state is far below its peak) it completes.
-TEST(FlexbRun, Defect4AnnihilatingStepIsNotCompleted) {
+TEST(FlexbRun, AnnihilatingStepIsNotCompleted) {
   const fs::path dir = test_dir("annihilation");
   const std::map<std::string, std::string> keys{{"end", "0.16593886462882096"},
                                                 {"step", "\"error\""},

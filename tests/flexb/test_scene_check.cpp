@@ -241,8 +241,8 @@ std::set<std::string> quoted_words(const std::string& doc) {
 }  // namespace
 
 // @req R-DOC-3
-// Every JSON key and CSV column that run (history.csv with --invariants, summary.json, also of
-// a stopped run), modes (also --length, --sweep-length and its --csv), scene-check and
+// Every JSON key and CSV column that run (history.csv with --invariants, field.csv,
+// summary.json, also of a stopped run), modes (also --length, --sweep-length and its --csv), scene-check and
 // stability write is named in backquotes in
 // docs/outputs.md. The outputs come from the commands themselves on short scenes, so a key
 // added to a command without its documentation fails here.
@@ -258,12 +258,16 @@ TEST(OutputsReference, EveryKeyAndColumnIsDocumented) {
   };
   const fs::path dir = flexb::testing::fresh_dir("OutputsReference", "run");
   const std::string retraction = kSceneDirectory + "example-retraction.toml";
-  const auto r = run_flexb({"run", retraction, "--out", dir.string(), "--invariants", "-q",
-                            "--set", "time.end=0.005", "--set", "time.output_interval=0.001"});
+  const auto r = run_flexb({"run", retraction, "--out", dir.string(), "--invariants", "--field",
+                            "-q", "--set", "time.end=0.005", "--set",
+                            "time.output_interval=0.001"});
   ASSERT_EQ(r.status, 0) << r.err;
   documented(json_keys(flexb::testing::slurp(dir / "summary.json")), "flexb run (summary.json)");
   const auto header = flexb::testing::read_csv(dir / "history.csv").header;
   documented({header.begin(), header.end()}, "flexb run (history.csv)");
+  const auto field = flexb::testing::read_csv(dir / "field.csv").header;
+  EXPECT_FALSE(field.empty());
+  documented({field.begin(), field.end()}, "flexb run --field (field.csv)");
   const auto stopped = run_flexb({"run", retraction, "--out", dir.string(), "-q", "--set",
                                   "time.max_steps=3"});
   EXPECT_EQ(stopped.status, 1) << stopped.err;

@@ -19,6 +19,11 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 namespace out = flexb::out;
@@ -88,6 +93,44 @@ TEST(AtomicFile, UnwritableTargetIsAnError) {
   fs::create_directories(dir / "taken" / "x");
   EXPECT_TRUE(flexb::testing::throws_with<out::OutputError>(
       [&] { out::write_file_atomically(dir / "taken", "y"); }, "cannot rename"));
+}
+
+// @req R-OUT-7
+// A reused directory: the named files and the temporary of a process that has exited go; the
+// temporary of a running process (this test's parent), a directory of a named name and a file
+// of the user's stay. The stale pid is a child that has exited and been reaped.
+TEST(ClearOutputs, RemovesWhatAnEarlierRunLeftAndNothingElse) {
+  const fs::path dir = kDir / "reused";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "energy.png");  // a directory: not a file a command wrote
+  for (const char* name : {"history.csv", "summary.json", "balances.png", "mine.txt"}) {
+    out::write_file_atomically(dir / name, "old");
+  }
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  const fs::path stale = dir / (".history.csv.tmp-" + std::to_string(child));
+  const fs::path live = dir / (".history.csv.tmp-" + std::to_string(::getppid()));
+  const fs::path odd = dir / ".history.csv.tmp-12x";
+  for (const fs::path& p : {stale, live, odd}) {
+    out::write_file_atomically(p, "partial");
+  }
+  const std::vector<fs::path> removed = out::clear_outputs(
+      dir, {"history.csv", "summary.json", "history.png", "energy.png", "balances.png"});
+  EXPECT_EQ(removed.size(), 4U);
+  for (const char* gone : {"history.csv", "summary.json", "balances.png"}) {
+    EXPECT_FALSE(fs::exists(dir / gone)) << gone;
+  }
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(odd));
+  EXPECT_TRUE(fs::is_directory(dir / "energy.png"));
+  EXPECT_EQ(slurp(dir / "mine.txt"), "old");
+  EXPECT_TRUE(out::clear_outputs(dir / "absent", {"history.csv"}).empty());
 }
 
 // @req R-OUT-2

@@ -612,7 +612,7 @@ TEST(TimeIntegration, ConstantStepTimesAreNotAccumulated) {
 // first step leaves t unchanged — time_stalled, at once. Δt = 1e-300 is refused by the
 // estimate. An error-controlled step of 1e-14 s at t = 1000 s stalls the same way.
 // @req R-INT-10
-TEST(TimeIntegration, Defect1StepThatDoesNotAdvanceTimeNeverHangs) {
+TEST(TimeIntegration, StepThatDoesNotAdvanceTimeNeverHangs) {
   const auto s = flexb::testing::sdof(1.0, 0.0, 1.0);
   auto o = constant_options(1e-14, 1001.0);
   o.t_start = 1000.0;
