@@ -6,11 +6,11 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <ostream>
 #include <system_error>
 
-#include <signal.h>
 #include <unistd.h>
 
 namespace flexb::out {
