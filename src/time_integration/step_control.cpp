@@ -29,13 +29,15 @@ protected:
 };
 
 /// The jerk rule of App. C II, Eqs. (46)–(50): every trial accepted;
-/// Δt_{n+1} = Δt_n (J_cr/J_n)^{1/3}, the factor clamped to [1/max_factor, max_factor] and kept at
-/// 1 when it would reverse the previous change (no_reversal).
+/// Δt_{n+1} = Δt_n (J_cr s_n/J_n)^{1/3}, the factor clamped to [1/max_factor, max_factor] and kept
+/// at 1 when it would reverse the previous change (no_reversal). s_n = max(1, ‖Y‖∞/jerk_scale)
+/// over the step's two ends: J_cr is absolute (the thesis's rule) while the state is below
+/// jerk_scale, and relative to the state above it, so that a growing solution keeps its step.
 class JerkStep final : public StepController {
 public:
   JerkStep(const Options& o, const double dt_cap)
-      : StepController(o.dt, dt_cap), j_cr_(o.jerk_critical), max_factor_(o.max_factor),
-        no_reversal_(o.no_reversal) {}
+      : StepController(o.dt, dt_cap), j_cr_(o.jerk_critical), scale_(o.jerk_scale),
+        max_factor_(o.max_factor), no_reversal_(o.no_reversal) {}
   [[nodiscard]] bool adaptive() const override { return true; }
 
 protected:
@@ -56,13 +58,17 @@ protected:
   }
 
 private:
-  /// (J_cr/J_n)^{1/3} with J_n = Ĵ_n Δt_n³, Ĵ_n = max_i |Ÿ_n − Ÿ_{n−1}|_i / Δt_n (Eqs. 46, 47, 50).
+  /// (J_cr s_n/J_n)^{1/3} with J_n = Ĵ_n Δt_n³, Ĵ_n = max_i |Ÿ_n − Ÿ_{n−1}|_i / Δt_n
+  /// (Eqs. 46, 47, 50) and the state's scale s_n (above).
   [[nodiscard]] double jerk_factor(const Trial& t) const {
     const double j_n = (t.after.a - t.before.a).cwiseAbs().maxCoeff() * t.h * t.h;
-    return j_n > 0.0 ? std::cbrt(j_cr_ / j_n) : HUGE_VAL;
+    const double state = std::max(t.before.y.cwiseAbs().maxCoeff(), t.after.y.cwiseAbs().maxCoeff());
+    const double s_n = std::max(1.0, state / scale_);
+    return j_n > 0.0 ? std::cbrt(j_cr_ * s_n / j_n) : HUGE_VAL;
   }
 
   double j_cr_;
+  double scale_;
   double max_factor_;
   bool no_reversal_;
   int last_change_ = 0;  // −1 decreased, +1 increased, 0 kept (the no-reversal guard)

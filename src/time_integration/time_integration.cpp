@@ -64,6 +64,8 @@ void check_options(const Options& o) {
           "a finite time > t_start s");
   require_positive(where, "dt", o.dt, "s");
   require_positive(where, "jerk_critical", o.jerk_critical);
+  require(o.jerk_scale > 0.0, where, "jerk_scale", o.jerk_scale,
+          "a scale > 0 in the DOFs' units (+inf: the absolute rule)");
   require(std::isfinite(o.max_factor) && o.max_factor >= 1.0, where, "max_factor", o.max_factor,
           "a finite value >= 1");
   require_positive(where, "tolerance", o.tolerance);

@@ -22,6 +22,8 @@
 //  - jerk: the thesis's adaptive rule (App. C II, Eqs. 46–50): J = (Ÿ_n − Ÿ_{n−1})/Δt_n,
 //    Ĵ_n = max_i |J_i|, J_n = Ĵ_n Δt_n³, Δt_{n+1} = Δt_n (J_cr/J_n)^{1/3}; the factor is limited
 //    to [1/4, 4]; no increase right after a decrease and vice versa (the step is then kept).
+//    Above Options::jerk_scale J_cr is taken relative to ‖Y‖∞ (beyond the thesis: its J_cr is an
+//    absolute displacement, under which a growing solution's step shrinks without end).
 //  - error: local-error control with step rejection. Local displacement error estimate of
 //    Zienkiewicz, O. C. & Xie, Y. M. (1991). A simple error estimator and adaptive time stepping
 //    procedure for dynamic analysis. Earthquake Eng. Struct. Dyn. 20, 871–887:
@@ -81,6 +83,10 @@ struct Options {
   double t_end = 1.0;          ///< > t_start
   double dt = 1e-3;            ///< fixed (constant) or initial (adaptive) step, > 0
   double jerk_critical = 1e-5; ///< J_cr of Eq. (48), > 0 (jerk control)
+  /// The state's scale (units of the DOFs, > 0; +inf: the thesis's absolute rule): the jerk rule
+  /// measures J_n against J_cr·max(1, ‖Y‖∞/jerk_scale), so J_cr is absolute below it and
+  /// relative to the state above it (a growing solution keeps its step, R-INT-2).
+  double jerk_scale = 1.0;
   double max_factor = 4.0;     ///< largest change of Δt per step, ≥ 1 (App. C II: 4)
   bool no_reversal = true;     ///< App. C II: no increase right after a decrease and vice versa
   double tolerance = 1e-4;     ///< relative local-error tolerance (error control), > 0

@@ -678,6 +678,46 @@ TEST(TimeIntegration, GrowthBoundEndsTheRun) {
   EXPECT_EQ(integ::integrate(s, scalar(1.0), scalar(0.0), o).status, integ::Status::completed);
 }
 
+// A growing solution keeps its jerk step: ÿ = 100 y from y = 0.01 grows like cosh 10t, by
+// cosh 30 = 5.3e12 over 3 s. With J_cr relative to ‖Y‖∞ above jerk_scale = 1 the step settles at
+// λΔt = J_cr^{1/3} = 0.022 (about 1.3e3 steps); with the thesis's absolute J_cr
+// (jerk_scale = +inf) J_n = λ³yΔt³ ≤ J_cr shrinks the step as y^{-1/3} (to 5e-7 s at y = 1e11)
+// and the same run uses up a budget of 5000 steps before t = 3 s. The growth is cosh 30 to 1 %:
+// Newmark's relative error in the growth rate is (λΔt)²/12 per unit λt; while y < 1 the absolute
+// J_cr = 1e-5 allows λΔt = (J_cr/y)^{1/3} ≤ 0.1 (the first 4.6 e-folds, ≤ 4e-3), after it
+// λΔt = 0.022 (4e-5 per e-fold, 1e-3 over the rest); measured 4.0e-3 and 1261 steps.
+// @req R-INT-12
+TEST(TimeIntegration, JerkRuleKeepsTheStepOfAGrowingSolution) {
+  const auto s = flexb::testing::sdof(1.0, 0.0, -100.0);
+  integ::Options o;
+  o.control = integ::StepControl::jerk;
+  o.dt = 1e-6;
+  o.t_end = 3.0;
+  o.jerk_critical = 1e-5;
+  o.max_steps = 5000;
+  const auto r = integ::integrate(s, scalar(0.01), scalar(0.0), o);
+  ASSERT_EQ(r.status, integ::Status::completed) << r.message;
+  EXPECT_LT(r.steps, 2000);
+  EXPECT_TRUE(flexb::testing::near(r.growth, std::cosh(30.0), 0.01)) << r.growth;
+  EXPECT_GT(r.dt_min_after_start, 1e-3);  // λΔt ≥ 0.01 throughout: the step did not shrink
+  o.jerk_scale = HUGE_VAL;  // the absolute rule of App. C II
+  const auto absolute = integ::integrate(s, scalar(0.01), scalar(0.0), o);
+  EXPECT_EQ(absolute.status, integ::Status::budget_exceeded);
+  EXPECT_LT(absolute.t_reached, 3.0);
+  // Below the scale the rule is the thesis's: a state of 0.01 never reaches it, so the step
+  // sequence with jerk_scale = 1 and +inf agree step by step on a bounded solution.
+  const auto bounded = flexb::testing::sdof(1.0, 0.0, 100.0);
+  o.max_steps = 10'000'000;
+  o.t_end = 1.0;
+  const auto absolute_rule = integ::integrate(bounded, scalar(0.01), scalar(0.0), o);
+  o.jerk_scale = 1.0;
+  const auto scaled_rule = integ::integrate(bounded, scalar(0.01), scalar(0.0), o);
+  EXPECT_GT(scaled_rule.steps, 50);  // measured 83
+  EXPECT_EQ(scaled_rule.steps, absolute_rule.steps);
+  EXPECT_EQ(scaled_rule.dt_min, absolute_rule.dt_min);
+  EXPECT_EQ(scaled_rule.final_state.y(0), absolute_rule.final_state.y(0));
+}
+
 // The last step is shortened to land on t_end; it does not count as Δt_min.
 // @req R-INT-7
 TEST(TimeIntegration, LastStepLandsOnEnd) {
@@ -721,6 +761,11 @@ TEST(TimeIntegration, InvalidOptionsThrow) {
   o = {};
   o.jerk_critical = -1.0;
   EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "jerk_critical"));
+  o = {};
+  o.jerk_scale = 0.0;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "jerk_scale = 0"));
+  o.jerk_scale = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "jerk_scale"));
   o = {};
   o.max_factor = 0.5;
   EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "max_factor"));

@@ -371,6 +371,37 @@ TEST(Chapter4, DivergenceRunCompletesWithGrowth) {
 }
 
 
+// A run through a divergence under the jerk rule completes: the root-force cause with
+// L = 0.5 + 500 t² (L̈ = 1000 m/s², starting at rest) buckles under its axial inertia load and
+// grows by 2.4e9 over 0.2 s. J_cr relative to the state above 1 (R-INT-12) completes it in 1690
+// steps (measured), within a budget of 3000; the thesis's absolute J_cr (jerk_scale = +inf) shrinks
+// the step as the amplitude grows (2e-8 s at t = 0.27 s in the full run) and uses the budget up
+// before t = 0.2 s. The growth agrees with a constant-step run of 1e-4 s to 2 %: measured
+// against 1e-5 s steps (2.4000e9), the jerk run is 0.5 % off and the 1e-4 s run 0.3 %.
+// @req R-INT-12 R-INT-6
+TEST(Chapter4, RootForceDivergenceCompletesUnderTheJerkRule) {
+  verify::BeamCase c;
+  c.id = "RootForceDivergence";
+  c.profile = kin::polynomial(0.5, 0.0, 1000.0);
+  c.cause = flexb::db::Cause::root_force;
+  c.t_end = 0.2;
+  integ::Options o = verify::thesis_options(c);
+  o.max_steps = 3000;
+  const auto jerk = verify::run_case(c, o);
+  ASSERT_EQ(jerk.summary.status, integ::Status::completed) << jerk.summary.message;
+  integ::Options constant = o;
+  constant.control = integ::StepControl::constant;
+  constant.dt = 1e-4;
+  const auto reference = verify::run_case(c, constant);
+  ASSERT_EQ(reference.summary.status, integ::Status::completed);
+  EXPECT_GT(reference.summary.growth, 1e9);
+  EXPECT_TRUE(flexb::testing::near(jerk.summary.growth, reference.summary.growth, 0.02));
+  o.jerk_scale = HUGE_VAL;  // the absolute rule of App. C II
+  const auto absolute = verify::run_case(c, o);
+  EXPECT_EQ(absolute.summary.status, integ::Status::budget_exceeded);
+  EXPECT_LT(absolute.summary.t_reached, c.t_end);
+}
+
 // R-RUN-1: the shipped scenes scenes/ch4-yuh-young-*.toml carry the data of the catalogue's
 // cases (Tables 4.1, 4.2), so `flexb run` on a scene and `flexb verify` run the same thing.
 // @req R-RUN-1
