@@ -37,6 +37,25 @@ struct Study {
 /// first similarity mode, or rest. Throws SceneError for a shape the supports do not allow.
 [[nodiscard]] la::Vector initial_deflection(const scene::Scene& s, const db::Model& model);
 
+/// What a run of a beam scene will cost, before it runs (run_estimate.cpp, docs/outputs.md): a
+/// constant step's count is exact; an adaptive rule is probed — the scene integrated for at most
+/// probe_attempts step attempts (and 0.2 s) — and the probe's count extrapolated to time.end by
+/// ∫ L(t)⁻² dt (ω1 ∝ 1/L²), or taken as it is when the probe reached time.end.
+struct RunEstimate {
+  bool exact = false;      ///< a constant step, or a probe that reached time.end
+  double steps = 0.0;      ///< step attempts of the run (0: unknown, the probe stopped early)
+  double cpu_seconds = 0.0;  ///< CPU time of the integration (the probe's per attempt × steps)
+  long probe_attempts = 0;   ///< step attempts the probe made
+  double probe_t = 0.0;      ///< s, the time the probe reached
+  integ::Status probe_status = integ::Status::completed;
+};
+/// Pre: a beam scene with [time]; probe_attempts ≥ 1.
+[[nodiscard]] RunEstimate estimate_run(const scene::Scene& s, long probe_attempts);
+/// One warning per budget the estimate exceeds: time.max_steps, time.max_wall_seconds (with
+/// the CPU estimate). Empty when both are met.
+[[nodiscard]] std::vector<std::string> budget_warnings(const scene::Scene& s,
+                                                       const RunEstimate& e);
+
 /// The natural frequencies of a beam scene's stationary model at length L and, with physical
 /// damping, the damping ratio of every mode (defined in cmd_modes.cpp; flexb modes and
 /// scene-check print it).

@@ -46,6 +46,9 @@ struct RunOptions {
   AnalysisOptions analysis;
 };
 
+/// The budget check's probe at the start of a run (run_estimate.cpp): 200 steps, milliseconds.
+constexpr long kRunProbeAttempts = 200;
+
 /// The files a run writes into its directory (removed first when the directory is reused).
 const std::vector<std::string> kRunFiles{"history.csv", "summary.json", "field.csv",
                                           "history.png", "energy.png", "balances.png"};
@@ -87,6 +90,7 @@ integ::Options integration_options(const scene::Time& tm) {
   o.dt_floor = tm.dt_floor;
   o.output_interval = tm.output_interval;
   o.max_steps = tm.max_steps;
+  o.max_rows = tm.max_rows;
   o.max_wall_seconds = tm.max_wall_seconds;
   o.max_growth = tm.max_growth;
   return o;
@@ -372,6 +376,9 @@ int run_run(const RunOptions& o) {
                   "protruding from a rigid wall)");
   }
   const integ::Options options = checked_options(s);
+  for (const std::string& w : budget_warnings(s, estimate_run(s, kRunProbeAttempts))) {
+    std::cerr << "flexb run: warning: " << w << "\n";
+  }
   const dyn::BeamSystem system{db::Model(scene::model_spec(s))};
   const db::Model& model = system.model();
   const la::Vector y0 = initial_deflection(s, model);

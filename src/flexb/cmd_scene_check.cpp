@@ -84,12 +84,13 @@ end = 12.0              # s
 step = "adaptive"       # "adaptive" (default: the jerk rule, App. C) | "constant" | "error"
 dt = 1.0e-6             # s, the initial (adaptive, error) or fixed (constant) step; default min(1e-6, end - start)
 jerk_critical = 1.0e-5  # J_cr of the jerk rule (default 1e-5)                  App. C, Eq. (48)
-output_interval = 0.01  # s, a history row every 0.01 s (default 0: every step)
+output_interval = 0.01  # s, a history row every 0.01 s (default 0: every step, see max_rows)
 method = "newmark"      # "newmark" (default; alpha 1/4, delta 1/2) | "generalized-alpha"
 # rho_inf = 0.8         # spectral radius at infinity, [0, 1] (generalized-alpha only; default 0.8)
 # tolerance = 1.0e-4    # relative local error per step (step = "error" only; default 1e-4)
 dt_floor = 0.0          # s, a smaller step is a step collapse (default 0: 1e-12 (end - start))
 max_steps = 10000000    # step attempts allowed (default 1e7)
+max_rows = 10000        # output_interval = 0: at most one row per (end - start)/max_rows (0: every step)
 max_wall_seconds = 0.0  # s of wall-clock time allowed (default 0: no limit)
 max_growth = 0.0        # bound on max|Y|/|Y(start)| (default 0: no bound; growth is physics)
 
@@ -166,8 +167,11 @@ struct Checks {
   double T1_min = 0.0;    ///< s, first period at the shortest length over the run
   double T_high_min = 0.0;  ///< s, the period of the mesh's highest mode at the shortest length
   std::optional<Outlook> run;
+  std::optional<RunEstimate> estimate;  ///< with [time]: the probe's estimate (run_estimate.cpp)
   std::vector<std::string> warnings;
 };
+
+constexpr long kProbeAttempts = 2000;  // the estimate's probe: milliseconds for a small mesh
 
 constexpr int kProfileSamples = 2000;   // the profile is smooth: 2000 samples locate its extremes
 constexpr double kCellBytes = 18.0;     // a CSV cell: a shortest round-trip double and a comma
@@ -211,6 +215,9 @@ Outlook outlook(const scene::Scene& s, const db::Model& model, const Checks& c) 
   o.steps = o.steps_exact ? integ::estimated_steps(integration_options(tm)) : steps_of(c.T1_min / 20.0);
   o.steps_high = o.steps_exact ? 0.0 : steps_of(c.T_high_min / 10.0);
   o.rows = tm.output_interval > 0.0 ? std::floor(span / tm.output_interval) + 2.0 : o.steps + 1.0;
+  if (tm.output_interval <= 0.0 && tm.max_rows > 0) {
+    o.rows = std::min(o.rows, static_cast<double>(tm.max_rows) + 2.0);
+  }
   return o;
 }
 
@@ -305,10 +312,37 @@ Checks checks_of(const scene::Scene& s) {
       c.T_high_min = highest_period(shortest);
       c.run = outlook(s, model, c);  // the step estimate with the shortest periods
     }
+    c.estimate = estimate_run(s, kProbeAttempts);
+    if (c.estimate->steps > 0.0 && s.time->output_interval <= 0.0) {
+      c.run->rows = c.estimate->steps + 1.0;
+      if (s.time->max_rows > 0) {
+        c.run->rows = std::min(c.run->rows, static_cast<double>(s.time->max_rows) + 2.0);
+      }
+    }
+    for (std::string& w : budget_warnings(s, *c.estimate)) {
+      c.warnings.push_back(std::move(w));
+    }
   }
   beam_warnings(s, c.run ? c.run->L_min : s.derived.L, c.warnings);
   run_warnings(s, c, c.warnings);
   return c;
+}
+
+/// The probe's estimate of the run's steps and CPU time, as comment lines.
+std::string estimate_text(const RunEstimate& e) {
+  if (e.steps <= 0.0) {
+    return "#   estimate: none (the probe stopped after " + std::to_string(e.probe_attempts) +
+           " steps at t = " + short_text(e.probe_t) + " s: " +
+           std::string(integ::to_string(e.probe_status)) + ")\n";
+  }
+  const std::string how =
+      e.exact ? (e.probe_t > 0.0 && e.probe_attempts == static_cast<long>(e.steps)
+                     ? "the probe ran the whole scene"
+                     : "constant step")
+              : "a probe of " + std::to_string(e.probe_attempts) + " steps to t = " +
+                    short_text(e.probe_t) + " s, extrapolated by the integral of 1/L^2";
+  return "#   estimate: " + short_text(std::round(e.steps)) + " steps (" + how +
+         "), about " + short_text(e.cpu_seconds) + " s of CPU for the integration\n";
 }
 
 /// The checks as comments after the resolved scene (which stays a scene).
@@ -338,6 +372,9 @@ std::string checks_text(const scene::Scene& s, const Checks& c) {
          short_text(c.T_high_min) + " s); time.max_steps = " + std::to_string(tm.max_steps) +
          "\n";
   }
+  if (c.estimate) {
+    t += estimate_text(*c.estimate);
+  }
   t += "#   history.csv: about " + short_text(o.rows) + " rows, " +
        short_text(o.rows * kHistoryColumns * kCellBytes / 1e6) + " MB (" +
        std::to_string(kHistoryColumns) + " columns; more with --invariants)\n";
@@ -360,6 +397,12 @@ out::Json checks_json(const Checks& c) {
       j.set("steps_low", c.run->steps).set("steps_high", c.run->steps_high);
     }
     j.set("history_rows", c.run->rows);
+    j.set("history_bytes", c.run->rows * kHistoryColumns * kCellBytes);
+  }
+  if (c.estimate) {
+    j.set("steps_estimate", c.estimate->steps)
+        .set("steps_estimate_exact", c.estimate->exact)
+        .set("cpu_seconds_estimate", c.estimate->cpu_seconds);
   }
   j.set("warnings", out::Json::strings(c.warnings));
   return j;

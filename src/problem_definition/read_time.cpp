@@ -32,17 +32,23 @@ void read_interval(const TableReader& r, const toml::table& t, Time& tm) {
   tm.end = *end;
 }
 
-/// The run's budgets: time.max_steps (an integer ≥ 1), time.max_wall_seconds and
-/// time.max_growth (≥ 0; 0: none).
-void read_budget(const TableReader& r, const toml::table& t, Time& tm) {
-  constexpr double kMaxSteps = 1e12;
-  const double steps = r.number_in(t, "time", "max_steps", {1.0, kMaxSteps, false, false, "steps"},
-                                   static_cast<double>(Time{}.max_steps));
-  if (std::floor(steps) != steps) {
-    r.fail("time.max_steps", *t.get("max_steps"), shortest(steps),
-           "an integer number of steps in [1, 1e12]");
+/// An integer key of [time] in [lo, hi] (default fallback); what names its unit.
+long integer_in(const TableReader& r, const toml::table& t, const char* key, const double lo,
+                const double hi, const long fallback, const std::string& what) {
+  const double value = r.number_in(t, "time", key, {lo, hi, false, false, what},
+                                   static_cast<double>(fallback));
+  if (std::floor(value) != value) {
+    r.fail(std::string("time.") + key, *t.get(key), shortest(value),
+           "an integer number of " + what + " in [" + shortest(lo) + ", " + shortest(hi) + "]");
   }
-  tm.max_steps = static_cast<long>(steps);
+  return static_cast<long>(value);
+}
+
+/// The run's budgets: time.max_steps (an integer ≥ 1), time.max_rows (an integer ≥ 0),
+/// time.max_wall_seconds and time.max_growth (≥ 0; 0: none).
+void read_budget(const TableReader& r, const toml::table& t, Time& tm) {
+  tm.max_steps = integer_in(r, t, "max_steps", 1.0, 1e12, Time{}.max_steps, "steps");
+  tm.max_rows = integer_in(r, t, "max_rows", 0.0, 1e12, Time{}.max_rows, "rows");
   tm.max_wall_seconds = r.number_in(t, "time", "max_wall_seconds",
                                     {0.0, 1e9, false, false, "s (0: no limit)"}, 0.0);
   tm.max_growth = r.number_in(t, "time", "max_growth",

@@ -140,7 +140,8 @@ const std::vector<Schema>& schemas() {
       {"initial", {"tip_deflection", "shape"}},
       {"time",
        {"start", "end", "step", "dt", "jerk_critical", "output_interval", "method", "rho_inf",
-        "tolerance", "dt_floor", "max_steps", "max_wall_seconds", "max_growth"}},
+        "tolerance", "dt_floor", "max_steps", "max_rows", "max_wall_seconds",
+        "max_growth"}},
       {"stability", {"U_max", "direction", "frozen_L"}},
       {"pipe", {"supports", "beta", "elements"}},
   };

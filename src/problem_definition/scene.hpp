@@ -214,6 +214,8 @@ struct Time {
   double tolerance = 1.0e-4;     ///< relative local-error tolerance (only with step = "error")
   double dt_floor = 0.0;         ///< s; a step below it is a step collapse; 0: 1e-12 (end − start)
   long max_steps = 10'000'000;   ///< step attempts allowed (budget), ≥ 1
+  long max_rows = 10'000;        ///< with output_interval = 0: rows at most one per span/max_rows
+                                 ///< (≤ max_rows + 2 rows); 0: a row every step
   double max_wall_seconds = 0.0; ///< s of wall-clock time allowed; 0: no limit
   double max_growth = 0.0;       ///< bound on max‖Y‖∞/‖Y(t_0)‖∞; 0: no bound (growth is physics)
 };

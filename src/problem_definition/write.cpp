@@ -208,7 +208,8 @@ void write_beam_scene(std::ostream& o, const Scene& s) {
     if (t.step != StepControl::constant) {
       o << "\ndt_floor = " << num(t.dt_floor);
     }
-    o << "\nmax_steps = " << t.max_steps << "\nmax_wall_seconds = " << num(t.max_wall_seconds)
+    o << "\nmax_steps = " << t.max_steps << "\nmax_rows = " << t.max_rows
+      << "\nmax_wall_seconds = " << num(t.max_wall_seconds)
       << "\nmax_growth = " << num(t.max_growth);
     o << "\n\n";
   } else {

@@ -45,6 +45,9 @@ const State& Interpolator::at(const State& before, const State& after, const dou
 Recorder::Recorder(const Sink& sink, const Options& options,
                    const dyn::SecondOrderSystem& system)
     : sink_(sink), t0_(options.t_start), interval_(options.output_interval),
+      spacing_(options.max_rows > 0
+                   ? (options.t_end - options.t_start) / static_cast<double>(options.max_rows)
+                   : 0.0),
       interpolator_(system, system.n_dofs()) {}
 
 void Recorder::emit(const State& s, const double h, const double error, const long steps) {
@@ -59,7 +62,13 @@ void Recorder::start(const State& s) { emit(s, 0.0, 0.0, 0); }
 void Recorder::accepted(const State& before, const State& after, const double h,
                         const double error, const long steps, const bool at_end) {
   if (interval_ <= 0.0) {
-    emit(after, h, error, steps);
+    // Every step, or (max_rows) the first step end at or past the next multiple of the spacing.
+    if (spacing_ <= 0.0 || at_end || after.t >= t0_ + static_cast<double>(next_k_) * spacing_) {
+      emit(after, h, error, steps);
+      if (spacing_ > 0.0) {
+        next_k_ = static_cast<long>(std::floor((after.t - t0_) / spacing_)) + 1;
+      }
+    }
     return;
   }
   // An output time within round-off of t_end is the end row itself (one row, not two).

@@ -36,7 +36,8 @@ private:
 
 /// Hands states to the sink: t_0; with Options::output_interval = Δ > 0 the state at exactly
 /// t_0 + kΔ (k = 1, 2, … while < t_end, interpolated within the step that contains it) and the
-/// last state; with Δ = 0 every accepted state.
+/// last state; with Δ = 0 every accepted state, or with Options::max_rows = R > 0 the first
+/// accepted state at or past each t_0 + k·(t_end − t_0)/R, and the last.
 class Recorder {
 public:
   Recorder(const Sink& sink, const Options& options, const dyn::SecondOrderSystem& system);
@@ -54,7 +55,8 @@ private:
   const Sink& sink_;
   double t0_;
   double interval_;
-  long next_k_ = 1;  // the next output time is t0_ + next_k_·interval_
+  double spacing_;   // Δ = 0 with max_rows: the least time between rows (0: every step)
+  long next_k_ = 1;  // the next output time is t0_ + next_k_·interval_ (or ·spacing_)
   long calls_ = 0;
   Interpolator interpolator_;
 };

@@ -72,6 +72,8 @@ void check_options(const Options& o) {
   require_non_negative(where, "dt_floor", o.dt_floor, "s");
   require_non_negative(where, "dt_max", o.dt_max, "s");
   require_non_negative(where, "output_interval", o.output_interval, "s");
+  require(o.max_rows >= 0, where, "max_rows", static_cast<double>(o.max_rows),
+          "at least 0 (0: a row every step)");
   require(o.max_steps >= 1, where, "max_steps", static_cast<double>(o.max_steps), "at least 1");
   require_non_negative(where, "max_wall_seconds", o.max_wall_seconds, "s");
   require_non_negative(where, "max_growth", o.max_growth);

@@ -96,6 +96,9 @@ struct Options {
   /// Call the sink at t_start, at exactly t_start + k·interval (the state interpolated within
   /// its step, interfaces/time_integration.md) and at the last step; 0 → every step.
   double output_interval = 0.0;
+  /// With output_interval = 0: at most one row per (t_end − t_start)/max_rows (the first
+  /// accepted state at or past each multiple of it), so at most max_rows + 2 rows; 0 → every step.
+  long max_rows = 0;
 
   long max_steps = 10'000'000;  ///< step attempts allowed (accepted + rejected), ≥ 1
   double max_wall_seconds = 0.0; ///< wall-clock budget of the run, s; 0 → none

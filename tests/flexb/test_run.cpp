@@ -251,11 +251,12 @@ TEST(FlexbRun, ZeroTipMassIsNoTipMass) {
   EXPECT_FALSE(contains(slurp(dir / "b" / "summary.json"), "tip-mass"));
 }
 
-// @req R-INT-10 R-CLI-12
+// @req R-INT-10 R-CLI-12 R-CLI-19
 // Regression (hard case 1, a constant step that can never reach the end): time.dt = 1e-300 s
 // over 0.02 s needs 2e298 steps, more than time.max_steps (default 10⁷): refused at the start
 // with exit 2 naming the key, before any file is written. time.max_steps = 50 with the
-// adaptive step stops with "budget-exceeded" after 50 steps, exit 1, both files final.
+// adaptive step stops with "budget-exceeded" after 50 steps, exit 1, both files final; the
+// run said so at its start (its probe of 50 steps reached less than time.end).
 TEST(FlexbRun, StepBudgetRefusesAndStops) {
   const fs::path dir = test_dir("budget");
   const fs::path tiny = scene_copy(dir, "ch4-yuh-young-tc1.toml",
@@ -269,6 +270,8 @@ TEST(FlexbRun, StepBudgetRefusesAndStops) {
                  {}, "few.toml");
   const auto f = run_flexb({"run", few.string(), "--out", (dir / "few").string()});
   EXPECT_EQ(f.status, 1) << f.err;
+  EXPECT_TRUE(contains(f.err, "flexb run: warning: time.max_steps = 50: the run needs about"))
+      << f.err;
   const std::string summary = slurp(dir / "few" / "summary.json");
   EXPECT_EQ(json_string(summary, "status"), "budget-exceeded");
   EXPECT_EQ(json_number(summary, "steps"), 50.0);
@@ -279,6 +282,23 @@ TEST(FlexbRun, StepBudgetRefusesAndStops) {
   const auto g = run_flexb({"run", fraction.string(), "--out", (dir / "fraction").string()});
   EXPECT_EQ(g.status, 2) << g.err;
   EXPECT_TRUE(contains(g.err, "time.max_steps")) << g.err;
+}
+
+// @req R-INT-13
+// time.max_rows reaches the integrator: test case 1 over 0.05 s with a row per step (about 60
+// jerk steps) and max_rows = 10 writes at most 12 rows, the last at time.end; a run within its
+// budget draws no warning.
+TEST(FlexbRun, MaxRowsBoundsTheHistory) {
+  const fs::path dir = test_dir("max_rows");
+  const fs::path scene = scene_copy(dir, "ch4-yuh-young-tc1.toml", {{"end", "0.05"}});
+  const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string(), "--set",
+                            "time.output_interval=0", "--set", "time.max_rows=10"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(contains(r.err, "warning")) << r.err;
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  EXPECT_GT(json_number(summary, "steps"), 12.0);
+  EXPECT_LE(json_number(summary, "history_rows"), 12.0);
+  EXPECT_GE(json_number(summary, "history_rows"), 10.0);
 }
 
 // @req R-CLI-12

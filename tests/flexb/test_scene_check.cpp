@@ -206,6 +206,44 @@ TEST(SceneCheck, WarnsAboutLikelyMistakesNamingTheKey) {
   warned({kSceneDirectory + "ch5-table5.2-light-L5.toml"}, "beam.EI = 0.098288: the first natural");
 }
 
+// @req R-CLI-19
+// scene-check estimates a run before it runs: a constant step's count exactly (⌈span/Δt⌉, the
+// same number as "steps"); the jerk rule on suppression test case 2 (2220 steps, more than the
+// 2000-step probe) by extrapolation, within 25 % of the steps the run takes (measured 2 %; on
+// the shipped scenes 0.78–1.02 of the run); a CPU time > 0. A run whose estimate exceeds
+// time.max_steps or time.max_wall_seconds draws a warning naming the key, exit status 0.
+TEST(SceneCheck, EstimatesTheRunAndWarnsPastItsBudget) {
+  const std::string tc2 = kSceneDirectory + "ch4-suppression-tc2.toml";
+  const auto j = run_flexb({"scene-check", "--json", tc2});
+  ASSERT_EQ(j.status, 0) << j.err;
+  EXPECT_EQ(j.err, "");
+  EXPECT_TRUE(contains(j.out, "\"steps_estimate_exact\": false")) << j.out;
+  const double estimate = flexb::testing::json_number(j.out, "steps_estimate");
+  EXPECT_GT(flexb::testing::json_number(j.out, "cpu_seconds_estimate"), 0.0);
+  const fs::path out = flexb::testing::fresh_dir("scene-check-test", "estimate");
+  const auto run = run_flexb({"run", tc2, "--out", out.string(), "-q"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string summary = flexb::testing::slurp(out / "summary.json");
+  const double steps = flexb::testing::json_number(summary, "steps");
+  EXPECT_GT(steps, 2000.0);
+  EXPECT_NEAR(estimate, steps, 0.25 * steps);
+  const auto c = run_flexb({"scene-check", "--json", tc2, "--set", "time.step=constant", "--set",
+                            "time.dt=1e-4"});
+  EXPECT_TRUE(contains(c.out, "\"steps_estimate_exact\": true")) << c.out;
+  EXPECT_EQ(flexb::testing::json_number(c.out, "steps_estimate"),
+            flexb::testing::json_number(c.out, "steps"));
+  const auto text = run_flexb({"scene-check", tc2});
+  EXPECT_TRUE(contains(text.out, "#   estimate: ")) << text.out;
+  const auto steps_warning = run_flexb({"scene-check", tc2, "--set", "time.max_steps=1000"});
+  EXPECT_EQ(steps_warning.status, 0);
+  EXPECT_TRUE(contains(steps_warning.err,
+                       "flexb scene-check: warning: time.max_steps = 1000: the run needs about"))
+      << steps_warning.err;
+  const auto wall_warning = run_flexb({"scene-check", tc2, "--set", "time.max_wall_seconds=1e-6"});
+  EXPECT_TRUE(contains(wall_warning.err, "flexb scene-check: warning: time.max_wall_seconds = "))
+      << wall_warning.err;
+}
+
 namespace {
 
 /// The keys of a JSON text ("key": …), each once.

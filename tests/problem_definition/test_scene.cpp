@@ -36,7 +36,7 @@ std::string body(const sc::Scene& s) {
 
 }  // namespace
 
-// @req R-SCENE-1
+// @req R-SCENE-1 R-INT-13
 // Only the required keys: every other key takes the default the interface spec states.
 TEST(SceneReader, MinimalSceneGetsEveryDefault) {
   const sc::Scene s = read_toml(kBeamToml + kAxial + "[time]\nend = 1.4\n[stability]\nU_max = 40\n");
@@ -58,6 +58,7 @@ TEST(SceneReader, MinimalSceneGetsEveryDefault) {
   EXPECT_EQ(s.time->dt, 1.0e-6);
   EXPECT_EQ(s.time->jerk_critical, 1.0e-5);
   EXPECT_EQ(s.time->output_interval, 0.0);
+  EXPECT_EQ(s.time->max_rows, 10000);  // R-INT-13: a row per step, at most 1e4 + 2 of them
   // v < 0: the sweep's direction defaults to retraction; the frozen length to L0.
   EXPECT_EQ(s.stability->direction, sc::Direction::retraction);
   EXPECT_EQ(s.stability->frozen_L, 0.525);
@@ -73,7 +74,7 @@ TEST(SceneReader, EveryKeyIsRead) {
       "[tip]\nsupport = \"pinned\"\nmass = 0.05\n"
       "[damping]\nmodal_ratios = [0.01499, 0.01533]\n"
       "[time]\nstart = 0.5\nend = 2.0\nstep = \"constant\"\ndt = 1e-4\njerk_critical = 1e-3\n"
-      "output_interval = 0.01\n"
+      "output_interval = 0.01\nmax_rows = 0\n"
       "[stability]\nU_max = 20\ndirection = \"retraction\"\nfrozen_L = 2.0\n");
   EXPECT_EQ(s.title, "all keys");
   EXPECT_EQ(s.axial->profile, sc::Profile::perturbed);
@@ -95,6 +96,7 @@ TEST(SceneReader, EveryKeyIsRead) {
   EXPECT_EQ(s.time->dt, 1e-4);
   EXPECT_EQ(s.time->jerk_critical, 1e-3);
   EXPECT_EQ(s.time->output_interval, 0.01);
+  EXPECT_EQ(s.time->max_rows, 0);
   EXPECT_EQ(s.stability->U_max, 20.0);
   EXPECT_EQ(s.stability->direction, sc::Direction::retraction);
   EXPECT_EQ(s.stability->frozen_L, 2.0);

@@ -533,6 +533,49 @@ TEST(TimeIntegration, OutputIntervalAndObservable) {
   EXPECT_GE(summary.cpu_seconds, 0.0);
 }
 
+// max_rows bounds the rows of a run with output_interval = 0: 1000 constant steps of 1e-3 s with
+// max_rows = 10 give t_0, the first step end at or past each k·0.1 s (k = 1 … 10; the tenth is
+// the end) — 11 rows, each a step end (dt = 1e-3 s, no interpolation) within one step after its
+// grid time; a jerk run (thousands of steps) keeps ≤ max_rows + 2 rows and its last row at t_end;
+// max_rows = 0 keeps every step.
+// @req R-INT-13
+TEST(TimeIntegration, MaxRowsThinsTheRowsOfEveryStep) {
+  const auto s = flexb::testing::sdof(1.0, 0.0, 400.0);
+  auto o = constant_options(1e-3, 1.0);
+  o.max_rows = 10;
+  std::vector<double> times;
+  std::vector<double> dts;
+  const auto rows = [&](const integ::Options& options) {
+    times.clear();
+    dts.clear();
+    return integ::integrate(s, scalar(0.01), scalar(0.0), options, [&](const integ::Sample& x) {
+      times.push_back(x.state.t);
+      dts.push_back(x.dt);
+    });
+  };
+  const auto constant = rows(o);
+  ASSERT_EQ(constant.steps, 1000);
+  ASSERT_EQ(times.size(), 11U);
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    EXPECT_GE(times[k], 0.1 * static_cast<double>(k) - 1e-12) << k;  // round-off of k·0.1
+    EXPECT_LT(times[k], 0.1 * static_cast<double>(k) + 1e-3) << k;
+    EXPECT_NEAR(dts[k], 1e-3, 1e-15) << k;
+  }
+  o.control = integ::StepControl::jerk;
+  o.dt = 1e-6;
+  o.jerk_critical = 1e-12;
+  o.max_rows = 50;
+  const auto jerk = rows(o);
+  ASSERT_GT(jerk.steps, 1000);
+  EXPECT_LE(times.size(), 52U);
+  EXPECT_GE(times.size(), 50U);  // every cell of 0.02 s holds many steps: one row each
+  EXPECT_EQ(times.back(), 1.0);
+  EXPECT_EQ(jerk.sink_calls, static_cast<long>(times.size()));
+  o.max_rows = 0;
+  const auto every = rows(o);
+  EXPECT_EQ(times.size(), static_cast<std::size_t>(every.steps) + 1);
+}
+
 // History rows on the true output grid: with an output interval Δ the rows are at exactly
 // t_0 + kΔ (interpolated within the step that contains each, interpolate() in recorder.hpp),
 // whatever the steps. y = cos 3t with a constant step Δt = 0.03 that is not aligned with
@@ -761,6 +804,9 @@ TEST(TimeIntegration, InvalidOptionsThrow) {
   o = {};
   o.jerk_critical = -1.0;
   EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "jerk_critical"));
+  o = {};
+  o.max_rows = -1;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "max_rows = -1"));
   o = {};
   o.jerk_scale = 0.0;
   EXPECT_TRUE(throws_with<flexb::InvalidArgument>([&] { run(o); }, "jerk_scale = 0"));
