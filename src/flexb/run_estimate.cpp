@@ -56,9 +56,15 @@ RunEstimate estimate_run(const scene::Scene& s, const long probe_attempts) {
   if (constant) {  // a span of the probe's steps (a longer one would be refused)
     probe.t_end = std::min(full.t_end, full.t_start + static_cast<double>(probe.max_steps) * full.dt);
   }
+  RunEstimate e;
+  if (!(probe.t_end > probe.t_start)) {  // steps below the rounding unit of t: nothing to probe
+    e.exact = true;
+    e.steps = integ::estimated_steps(full);
+    e.probe_status = integ::Status::time_stalled;
+    return e;
+  }
   const integ::Summary r = integ::integrate(system, initial_deflection(s, model),
                                             la::zeros(model.n_dofs()), probe);
-  RunEstimate e;
   e.probe_attempts = r.steps + r.rejected;
   e.probe_t = r.t_reached;
   e.probe_status = r.status;

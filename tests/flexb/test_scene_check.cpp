@@ -232,16 +232,23 @@ TEST(SceneCheck, EstimatesTheRunAndWarnsPastItsBudget) {
   EXPECT_TRUE(contains(c.out, "\"steps_estimate_exact\": true")) << c.out;
   EXPECT_EQ(flexb::testing::json_number(c.out, "steps_estimate"),
             flexb::testing::json_number(c.out, "steps"));
-  const auto text = run_flexb({"scene-check", tc2});
-  EXPECT_TRUE(contains(text.out, "#   estimate: ")) << text.out;
-  const auto steps_warning = run_flexb({"scene-check", tc2, "--set", "time.max_steps=1000"});
-  EXPECT_EQ(steps_warning.status, 0);
-  EXPECT_TRUE(contains(steps_warning.err,
+  const auto warned = run_flexb({"scene-check", tc2, "--set", "time.max_steps=1000", "--set",
+                                 "time.max_wall_seconds=1e-6"});
+  EXPECT_EQ(warned.status, 0);
+  EXPECT_TRUE(contains(warned.out, "#   estimate: ")) << warned.out;
+  EXPECT_TRUE(contains(warned.err,
                        "flexb scene-check: warning: time.max_steps = 1000: the run needs about"))
-      << steps_warning.err;
-  const auto wall_warning = run_flexb({"scene-check", tc2, "--set", "time.max_wall_seconds=1e-6"});
-  EXPECT_TRUE(contains(wall_warning.err, "flexb scene-check: warning: time.max_wall_seconds = "))
-      << wall_warning.err;
+      << warned.err;
+  EXPECT_TRUE(contains(warned.err, "flexb scene-check: warning: time.max_wall_seconds = "))
+      << warned.err;
+  // A constant step below the rounding unit of t (1e-300 s at t = 0.01 s): no probe can run;
+  // the exact count (1e298) still draws the warning that the run would be refused.
+  const auto stalled = run_flexb({"scene-check", tc2, "--set", "time.start=0.01", "--set",
+                                  "time.end=0.02", "--set", "time.step=constant", "--set",
+                                  "time.dt=1e-300"});
+  EXPECT_EQ(stalled.status, 0) << stalled.err;
+  EXPECT_TRUE(contains(stalled.err, "warning: time.max_steps = 10000000: the run needs about"))
+      << stalled.err;
 }
 
 namespace {
