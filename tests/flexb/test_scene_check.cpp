@@ -210,7 +210,7 @@ TEST(SceneCheck, WarnsAboutLikelyMistakesNamingTheKey) {
 // scene-check estimates a run before it runs: a constant step's count exactly (⌈span/Δt⌉, the
 // same number as "steps"); the jerk rule on suppression test case 2 (2220 steps, more than the
 // 2000-step probe) by extrapolation, within 25 % of the steps the run takes (measured 2 %; on
-// the shipped scenes 0.78–1.02 of the run); a CPU time > 0. A run whose estimate exceeds
+// the shipped scenes 0.98–1.28 times the run's steps); a CPU time > 0. A run whose estimate exceeds
 // time.max_steps or time.max_wall_seconds draws a warning naming the key, exit status 0.
 TEST(SceneCheck, EstimatesTheRunAndWarnsPastItsBudget) {
   const std::string tc2 = kSceneDirectory + "ch4-suppression-tc2.toml";
