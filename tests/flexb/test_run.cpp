@@ -251,7 +251,7 @@ TEST(FlexbRun, ZeroTipMassIsNoTipMass) {
   EXPECT_FALSE(contains(slurp(dir / "b" / "summary.json"), "tip-mass"));
 }
 
-// @req R-INT-10 R-CLI-12 R-CLI-19
+// @req R-INT-10 R-CLI-12 R-CLI-20
 // Regression (hard case 1, a constant step that can never reach the end): time.dt = 1e-300 s
 // over 0.02 s needs 2e298 steps, more than time.max_steps (default 10⁷): refused at the start
 // with exit 2 naming the key, before any file is written. time.max_steps = 50 with the

@@ -206,7 +206,7 @@ TEST(SceneCheck, WarnsAboutLikelyMistakesNamingTheKey) {
   warned({kSceneDirectory + "ch5-table5.2-light-L5.toml"}, "beam.EI = 0.098288: the first natural");
 }
 
-// @req R-CLI-19
+// @req R-CLI-20
 // scene-check estimates a run before it runs: a constant step's count exactly (⌈span/Δt⌉, the
 // same number as "steps"); the jerk rule on suppression test case 2 (2220 steps, more than the
 // 2000-step probe) by extrapolation, within 25 % of the steps the run takes (measured 2 %; on
