@@ -68,6 +68,9 @@ cause = "root-force"    # "root-force" (default) | "acceleration-field": no k2 m
 support = "free"        # "free" (default) | "pinned" | "clamped"
 mass = 0.0              # kg, a point mass at the tip (default 0; not grams)      Eq. (4.10)
 # mass_ratio = 0.1      # instead of mass: m = mass_ratio rho_A L(t_start)
+# at = "tip"            # "tip" (default) | "left-tip": the mass on the retracting left tip of a
+                        # beam in a simply-supported [envelope] (Sec. 4.3; support "free";
+                        # mass_ratio then of the left part, L_B - L(t_start) - L_E)
 
 [damping]               # omit the table for no physical damping
 modal_ratios = [0.01, 0.01]   # xi1, xi2 of modes 1 and 2: C_p = alpha_c M + beta_c K (Eq. 4.2),

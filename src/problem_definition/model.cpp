@@ -27,6 +27,9 @@ db::ModelSpec model_spec(const Scene& scene) {
     n.extruding_elements = beam.elements;
     n.left_elements = std::max(beam.left_elements, 1);
     spec = db::nested_beam_spec(n);
+    if (scene.tip.at == TipEnd::left) {  // the reader allows it in a simply-supported envelope
+      spec.tip_node = db::left_tip_node(n);
+    }
   }
   spec.field_y = scene.field_y;
   spec.effects.transverse_field = scene.field_y != 0.0;

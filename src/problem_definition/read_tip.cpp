@@ -8,6 +8,7 @@ namespace flexb::scene::detail {
 void read_tip(TableReader& r, const toml::table& t) {
   Tip tip;
   tip.support = r.choice(t, "tip", "support", kSupports).value_or(Support::free);
+  tip.at = r.choice(t, "tip", "at", kTipEnds).value_or(TipEnd::extruding);
   if (t.contains("mass") && t.contains("mass_ratio")) {
     r.fail("tip.mass_ratio", *t.get("mass_ratio"), show(*t.get("mass_ratio")),
            "either tip.mass or tip.mass_ratio, not both");
@@ -108,16 +109,43 @@ void read_initial(TableReader& r, const toml::table& t) {
   r.scene().initial = in;
 }
 
+namespace {
+
+/// The protruding length (m) at t_start of the end that carries the tip mass: L(t_start) for the
+/// extruding tip; for the left tip (tip.at = "left-tip", only in a simply-supported envelope, and
+/// with tip.support = "free": [tip] then describes that end) the left part's L_B − L − L_E (4.12).
+double carrying_length(const TableReader& r) {
+  const Scene& scene = r.scene();
+  if (scene.tip.at == TipEnd::extruding) {
+    return scene.derived.L;
+  }
+  const std::string left = quote_value(to_string(TipEnd::left));
+  if (!scene.envelope || scene.envelope->support != EnvelopeSupport::simply_supported) {
+    r.fail_key("tip.at", left,
+               "\"tip\" without a simply-supported [envelope] (only a beam nested in one has a "
+               "left tip, Sec. 4.3)");
+  }
+  if (scene.tip.support != Support::free) {
+    r.fail_key("tip.support", quote_value(to_string(scene.tip.support)),
+               "\"free\" with tip.at = " + left + " (the left tip is free; the extruding tip's "
+               "support needs tip.at = \"tip\")");
+  }
+  return scene.beam->length - scene.derived.L - scene.envelope->length;
+}
+
+}  // namespace
+
 void resolve_derived(TableReader& r) {
   Scene& scene = r.scene();
   Derived& d = scene.derived;
   const Beam& b = *scene.beam;
+  const double length = carrying_length(r);
   Tip& tip = scene.tip;
   if (tip.mass_ratio) {
-    tip.mass = pay::tip_mass_from_ratio(*tip.mass_ratio, b.rho_A, d.L);
+    tip.mass = pay::tip_mass_from_ratio(*tip.mass_ratio, b.rho_A, length);
   }
   d.tip_mass = tip.mass;
-  d.tip_mass_ratio = pay::mass_ratio(tip.mass, b.rho_A, d.L);
+  d.tip_mass_ratio = pay::mass_ratio(tip.mass, b.rho_A, length);
 }
 
 }  // namespace flexb::scene::detail

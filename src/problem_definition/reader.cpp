@@ -135,7 +135,7 @@ const std::vector<Schema>& schemas() {
       {"beam.section",
        {"shape", "width", "thickness", "height", "diameter", "inner_diameter", "wall"}},
       {"axial", {"profile", "L0", "v", "a", "c", "tau", "hold", "eta", "epsilon", "omega", "cause"}},
-      {"tip", {"support", "mass", "mass_ratio"}},
+      {"tip", {"support", "at", "mass", "mass_ratio"}},
       {"damping", {"modal_ratios", "model"}},
       {"initial", {"tip_deflection", "shape"}},
       {"time",

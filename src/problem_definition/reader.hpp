@@ -79,6 +79,8 @@ inline constexpr Names<Cause, 2> kCauses{
     {{{"root-force", Cause::root_force}, {"acceleration-field", Cause::acceleration_field}}}};
 inline constexpr Names<Support, 3> kSupports{
     {{{"free", Support::free}, {"pinned", Support::pinned}, {"clamped", Support::clamped}}}};
+inline constexpr Names<TipEnd, 2> kTipEnds{
+    {{{"tip", TipEnd::extruding}, {"left-tip", TipEnd::left}}}};
 inline constexpr Names<DampingModel, 1> kDampingModels{{{{"yuh-young", DampingModel::yuh_young}}}};
 inline constexpr Names<InitialShape, 1> kShapes{{{{"similarity-1", InitialShape::similarity_1}}}};
 inline constexpr Names<StepControl, 3> kSteps{{{{"adaptive", StepControl::adaptive},

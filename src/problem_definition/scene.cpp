@@ -410,6 +410,7 @@ void require_beam_scene(const Scene& scene, const std::string_view command,
 const char* to_string(const Profile p) { return detail::kProfiles.name(p).data(); }
 const char* to_string(const Cause c) { return detail::kCauses.name(c).data(); }
 const char* to_string(const Support s) { return detail::kSupports.name(s).data(); }
+const char* to_string(const TipEnd e) { return detail::kTipEnds.name(e).data(); }
 const char* to_string(const DampingModel m) {
   switch (m) {
     case DampingModel::none:

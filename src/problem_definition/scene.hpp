@@ -174,10 +174,17 @@ struct Axial {
 
 enum class Support { free, pinned, clamped };
 
+/// The free end that carries the tip mass: the extruding tip, or the retracting left tip of a
+/// beam nested in a simply-supported envelope (Sec. 4.3, Fig. 4.20).
+enum class TipEnd { extruding, left };
+
 struct Tip {
   Support support = Support::free;
+  TipEnd at = TipEnd::extruding;      ///< tip.at: "tip" or "left-tip"
   double mass = 0.0;                  ///< m̂, kg (resolved from mass_ratio when given)
-  std::optional<double> mass_ratio;   ///< when given: m̂ = mass_ratio · ρA · L(t_start)
+  /// When given: m̂ = mass_ratio · ρA · (the protruding length of that end at t_start): L for
+  /// the extruding tip, L_B − L − L_E for the left tip (Sec. 4.3).
+  std::optional<double> mass_ratio;
 };
 
 enum class DampingModel { none, modal_ratios, yuh_young };
@@ -282,7 +289,7 @@ struct Derived {
   /// U = L L̇ √(ρA/EI) at t_start (Eq. 5.12 with v = L̇; for L = η√t: U = (η²/2)√(ρA/EI)).
   double U = 0.0;
   double tip_mass = 0.0;  ///< m̂, kg
-  double tip_mass_ratio = 0.0;  ///< m̂ / (ρA L(t_start))
+  double tip_mass_ratio = 0.0;  ///< m̂ / (ρA ℓ), ℓ the protruding length of tip.at (Tip)
   double element_length = 0.0;  ///< l = L/n at t_start, m
 };
 
@@ -391,6 +398,7 @@ void require_beam_scene(const Scene& scene, std::string_view command, bool needs
 [[nodiscard]] const char* to_string(Profile p);
 [[nodiscard]] const char* to_string(Cause c);
 [[nodiscard]] const char* to_string(Support s);
+[[nodiscard]] const char* to_string(TipEnd e);
 [[nodiscard]] const char* to_string(DampingModel m);
 [[nodiscard]] const char* to_string(StepControl s);
 [[nodiscard]] const char* to_string(Method m);

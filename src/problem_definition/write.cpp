@@ -166,6 +166,9 @@ void write_beam_scene(std::ostream& o, const Scene& s) {
   write_beam(o, *s.beam);
   write_axial(o, *s.axial);
   o << "[tip]\nsupport = " << str(to_string(s.tip.support)) << "\n";
+  if (s.tip.at != TipEnd::extruding) {
+    o << "at = " << str(to_string(s.tip.at)) << "\n";
+  }
   if (s.tip.mass_ratio) {
     o << "mass_ratio = " << num(*s.tip.mass_ratio) << "    # m = " << num(s.tip.mass)
       << " kg\n\n";

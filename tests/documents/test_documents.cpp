@@ -254,6 +254,15 @@ TEST(Traceability, TraceToolFailsOnEachBrokenRule) {
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "R-X-1")) << r.output;
   EXPECT_TRUE(contains(r.output, "has no test")) << r.output;
+  EXPECT_TRUE(contains(r.output, "Suite.OnlyPlanned (tests/x/test_x.cpp:2) names only planned"))
+      << r.output;
+
+  // A test that names a planned requirement beside an implemented one, and a benchmark that
+  // measures towards a planned figure, are allowed.
+  write(root / "tests" / "x" / "test_x.cpp", "// @req R-X-1 R-X-2\nTEST(Suite, Both) {}\n");
+  write(root / "bench" / "bench_x.cpp", "// @req R-X-2\nBENCHMARK(BM_Gap);\n");
+  r = run_python(trace, "--out=" + out.string(), "trace-partial");
+  EXPECT_EQ(r.status, 0) << r.output;
 }
 
 // @req NFR-TRACE-3

@@ -31,7 +31,8 @@ constexpr double kShapeRoundOff = 1e-12;
 // `flexb run` on the nested beam of Fig. 4.20 writes both tips (Figs. 4.22, 4.23): history.csv
 // has tip_y (the extruding right tip) and left_tip_y (the retracting left tip), both starting at
 // initial.tip_deflection; the energy (4.5) over both beams is finite and positive; the run
-// completes, also with the field of Fig. 4.24. --invariants is refused with an envelope (the balances of Sec. 2.2 are stated for a
+// completes, with the 10 % tip mass on the left tip of Fig. 4.23 (tip.at = "left-tip") and with
+// the field of Fig. 4.24. --invariants is refused with an envelope (the balances of Sec. 2.2 are stated for a
 // beam protruding from a rigid wall), naming the key.
 // @req R-NEST-3 R-CLI-8
 TEST(FlexbNested, RunWritesBothTips) {
@@ -41,7 +42,7 @@ TEST(FlexbNested, RunWritesBothTips) {
                             "--set", "time.end=0.02"});
   ASSERT_EQ(f.status, 0) << f.err;
   EXPECT_TRUE(contains(slurp(dir / "field" / "summary.json"), "\"transverse-field\""));
-  const fs::path scene = kScenes / "ch4-nested-stiff.toml";
+  const fs::path scene = kScenes / "ch4-nested-stiff-left-tip-mass.toml";  // Fig. 4.23
   const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string(), "-q", "--set",
                             "time.end=0.02"});
   ASSERT_EQ(r.status, 0) << r.err;
@@ -53,6 +54,7 @@ TEST(FlexbNested, RunWritesBothTips) {
   EXPECT_NEAR(h.rows.front()[h.col("left_tip_y")], 0.024, kShapeRoundOff * 0.024);
   const std::string summary = slurp(dir / "out" / "summary.json");
   EXPECT_EQ(json_string(summary, "status"), "completed");
+  EXPECT_TRUE(contains(summary, "\"tip-mass\"")) << "the left tip's mass is modelled";
   EXPECT_EQ(json_number(summary, "energy_start"), h.rows.front()[h.col("energy")]);
   for (const auto& row : h.rows) {
     EXPECT_TRUE(std::isfinite(row[h.col("energy")]) && row[h.col("energy")] > 0.0);

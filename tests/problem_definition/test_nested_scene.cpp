@@ -5,10 +5,12 @@
 #include "problem_definition/scene.hpp"
 
 #include "data_base/data_base.hpp"
+#include "data_base/nested.hpp"
 #include "flexb_test_support.hpp"
 #include "yuh_young_beam.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <string>
 
 namespace {
@@ -176,4 +178,57 @@ TEST(NestedScene, RefusesInvalidLoads) {
   EXPECT_TRUE(flexb::testing::throws_with<sc::SceneError>(
       [&] { (void)sc::read_scene("load = 1.0\n" + plain.substr(0, plain.size() - 9), "p"); },
       "[[load]]"));
+}
+
+// tip.at = "left-tip" (Sec. 4.3: "tip masses to the extruding right-hand and retracting
+// left-hand tips (one at a time) with their mass taken as 10 % of the mass of the corresponding
+// protruding part of the axially-moving beam at time zero"): the mass sits at node 0 (Fig. 4.20's
+// numbering), mass_ratio is of the left part L_B − L(t_start) − L_E = 1.7 − 0.6 − 0.3 = 0.8 m
+// (m̂ = 0.1 · 0.018389 · 0.8 kg; the product rounded once or twice: 4 ulp), the resolved scene
+// reads back with the key, and the shipped scenes of Fig. 4.23 build it. Refused: a left tip
+// without a simply-supported envelope, and with a tip support (the left tip is free).
+// @req R-NEST-3
+TEST(NestedScene, TipMassOnTheLeftTip) {
+  const std::string left = "[tip]\nmass_ratio = 0.1\nat = \"left-tip\"\n";
+  const sc::Scene s = sc::read_scene(kNested + left, "nested.toml");
+  EXPECT_EQ(s.tip.at, sc::TipEnd::left);
+  EXPECT_NEAR(s.derived.tip_mass, 0.1 * 0.018389 * 0.8, 4 * std::numeric_limits<double>::epsilon() * 1.5e-3);
+  const flexb::db::Model m(sc::model_spec(s));
+  EXPECT_EQ(m.tip_node(), 0);
+  EXPECT_EQ(flexb::db::free_ends(m).right, 12);
+  EXPECT_TRUE(m.effects().tip_mass);
+  const sc::Scene back = sc::read_scene(sc::resolved_toml(s), "back.toml");
+  EXPECT_EQ(back.tip.at, sc::TipEnd::left);
+  EXPECT_EQ(back.derived.tip_mass, s.derived.tip_mass);
+  const std::filesystem::path dir = std::filesystem::path(FLEXB_SOURCE_DIR) / "scenes";
+  for (const char* name :
+       {"ch4-nested-stiff-left-tip-mass.toml", "ch4-nested-soft-left-tip-mass.toml"}) {
+    const flexb::db::Model shipped(sc::model_spec(sc::read_scene_file(dir / name)));
+    EXPECT_EQ(shipped.tip_node(), 0) << name;
+    EXPECT_EQ(shipped.n_dofs(), 24) << name;
+  }
+  const auto refuses = [](const std::string& text, const std::string& fragment) {
+    return flexb::testing::throws_with<sc::SceneError>(
+        [&] { (void)sc::read_scene(text, "nested.toml"); }, fragment);
+  };
+  EXPECT_TRUE(refuses(replace(kNested, "\"simply-supported\"", "\"cantilever\"") + left,
+                      "beam.length"));  // a cantilevered envelope has no left part at all
+  const std::string cantilever = R"(title = "cantilever"
+[beam]
+rho_A = 0.018389
+EI = 0.098288
+elements = 4
+[envelope]
+support = "cantilever"
+length = 0.3
+rho_A = 0.05
+EI = 1.5
+[axial]
+profile = "polynomial"
+L0 = 0.6
+v = 0.1
+)";
+  EXPECT_TRUE(refuses(cantilever + left, "nested.toml:17: tip.at"));
+  EXPECT_TRUE(refuses(kNested + left + "support = \"pinned\"\n", "tip.support"));
+  EXPECT_TRUE(refuses(kNested + "[tip]\nat = \"left\"\n", "\"tip\", \"left-tip\""));
 }

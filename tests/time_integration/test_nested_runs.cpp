@@ -157,6 +157,39 @@ TEST(NestedRuns, StiffEnvelopeKeepsTheErrorControlledStep) {
   EXPECT_GE(stiff.dt_min, 1e-3 * wall.dt_min);
 }
 
+// Sec. 4.3, Figs. 4.22, 4.23: "tip masses to the extruding right-hand and retracting left-hand
+// tips (one at a time)", each 10 % of its part's mass at t = 0 (right: 0.35 m, left: L_B − L0 −
+// L_E = 1.05 m). A mass on an end lowers that end's frequency: with the stiff envelope, the tip
+// carrying the mass crosses zero later than without it, and later than it would with the
+// mass on the other end (the other tip's frequency moves less: the envelope couples the parts).
+// The crossings come from the 10 ms samples, interpolated linearly (first_crossing).
+// @req R-NEST-3
+TEST(NestedRuns, TipMassOnEitherEndSlowsThatEnd) {
+  const db::NestedSpec ns = [] {
+    db::NestedSpec n;
+    n.support = db::EnvelopeSupport::simply_supported;
+    n.beam = kBeam;
+    n.envelope = {0.326, 63.5};
+    n.envelope_length = 0.3;
+    n.beam_length = 1.7;
+    return n;
+  }();
+  const auto with_mass = [&](const bool left) {
+    db::ModelSpec s = nested(ns.envelope);
+    s.tip_mass = 0.1 * kBeam.rho_A * (left ? 1.05 : 0.35);
+    s.tip_node = left ? db::left_tip_node(ns) : -1;
+    s.effects.tip_mass = true;
+    return run(s, {12, 0});
+  };
+  const auto none = run(nested(ns.envelope), {12, 0});
+  const auto right = with_mass(false);
+  const auto left = with_mass(true);
+  EXPECT_GT(first_crossing(right[0]), first_crossing(none[0]));
+  EXPECT_GT(first_crossing(left[1]), first_crossing(none[1]));
+  EXPECT_GT(first_crossing(right[0]), first_crossing(left[0]));
+  EXPECT_GT(first_crossing(left[1]), first_crossing(right[1]));
+}
+
 // Fig. 4.24: a transverse field a_Y = −1 m/s² on both beams raises the retracting left tip's
 // amplitude beyond that without the field (Fig. 4.23), with either envelope. The field's static
 // sag of the 1.05 m left part, ρA a_Y L⁴/(8EI) ≈ 28 mm at t = 0 (shrinking as L⁴ while the part
