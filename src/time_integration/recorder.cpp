@@ -85,6 +85,8 @@ double StepStatistics::relative_error(const double e_abs, const double y_norm) c
   return s_now > 0.0 ? e_abs / s_now : (e_abs > 0.0 ? HUGE_VAL : 0.0);
 }
 
+void StepStatistics::floor_scale(const double s) { scale_ = std::max(scale_, s); }
+
 void StepStatistics::accept(const double h, const bool clipped, const bool at_growth_limit,
                             const double err, const double y_norm) {
   if (clipped) {

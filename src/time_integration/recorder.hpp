@@ -67,6 +67,8 @@ public:
   /// The relative local error ‖e‖∞ / S of a trial with ‖e‖∞ = e_abs and ‖Y‖∞ = y_norm, S the
   /// largest ‖Y‖∞ so far including the trial.
   [[nodiscard]] double relative_error(double e_abs, double y_norm) const;
+  /// Raises S to at least s (m): the loading's static deflection (Run::static_deflection).
+  void floor_scale(double s);
   /// An accepted step h (clipped: shortened to land on t_end) with estimate err and ‖Y‖∞.
   void accept(double h, bool clipped, bool at_growth_limit, double err, double y_norm);
   /// Writes dt_min, dt_max, dt_min_after_start, error_estimate, max_local_error, growth.
@@ -75,7 +77,7 @@ public:
 private:
   double y0_norm_;
   double y_peak_;
-  double scale_;  // S: the largest ‖Y‖∞ so far
+  double scale_;  // S: the largest ‖Y‖∞ so far (at least the floor_scale)
   bool start_phase_ = true;
   double dt_min_;
   double dt_min_after_;

@@ -4,6 +4,7 @@
 #include "time_integration/time_integration.hpp"
 
 #include "contracts/contracts.hpp"
+#include "linear_solvers/linear_solvers.hpp"
 #include "time_integration/recorder.hpp"
 #include "time_integration/step_control.hpp"
 #include "time_integration/stepper.hpp"
@@ -146,12 +147,39 @@ public:
     }
     summary_.final_state = current_;
     recorder_.start(current_);
+    if (o_.control == StepControl::error) {  // only the error rule uses the scale S
+      stats_.floor_scale(std::max(static_deflection(initial), static_deflection_at(o_.t_end)));
+    }
     stepper_ = std::make_unique<Stepper>(std::move(initial), system_, detail::family(o_));
     const double dt_cap = o_.dt_max > 0.0 ? o_.dt_max : span_;
     controller_ = make_controller(o_, dt_cap);
     err_coeff_ = std::abs(stepper_->parameters().beta - 1.0 / 6.0);
     e_work_ = la::zeros(system_.n_dofs());
     return true;
+  }
+
+  /// ‖K⁻¹F‖∞ of matrices m: the static deflection of the loading (transverse loads, fields, the
+  /// rotating frame's loads); 0 without loading or with a singular K. The error rule measures
+  /// its estimate against S = max(the largest ‖Y‖∞ so far, this scale at t_0 and t_end): a load
+  /// applied suddenly to a beam at rest moves it by about its static deflection, while ‖Y‖∞ is
+  /// O(Δt²) after the first step; measured against that alone, the first step's relative error
+  /// ~ Δt·|M⁻¹C Ÿ_0|/|Ÿ_0| (the top modes' damping) drove Δt to 1e-11 s at t_0.
+  static double static_deflection(const dyn::SystemMatrices& m) {
+    if (m.F.size() == 0 || m.F.cwiseAbs().maxCoeff() == 0.0 || !m.K.allFinite()) {
+      return 0.0;
+    }
+    const la::LuSolver lu(m.K);
+    if (lu.status() != la::Status::success) {
+      return 0.0;
+    }
+    const la::Vector y = lu.solve(m.F);
+    return y.allFinite() ? y.cwiseAbs().maxCoeff() : 0.0;
+  }
+
+  /// static_deflection at time t (0 when the matrices cannot be formed there).
+  [[nodiscard]] double static_deflection_at(const double t) const {
+    dyn::SystemMatrices m;
+    return system_.matrices(t, m).formed() ? static_deflection(m) : 0.0;
   }
 
   /// Step attempts until t_end or a stop.

@@ -26,7 +26,9 @@
 //    Zienkiewicz, O. C. & Xie, Y. M. (1991). A simple error estimator and adaptive time stepping
 //    procedure for dynamic analysis. Earthquake Eng. Struct. Dyn. 20, 871–887:
 //    e_{n+1} = (β − 1/6) Δt² (Ÿ_{n+1} − Ÿ_n), used with the method's own β. A step is accepted
-//    when ‖e‖∞ ≤ tol · S, S = the largest ‖Y‖∞ seen so far; the next step is
+//    when ‖e‖∞ ≤ tol · S, S = the largest ‖Y‖∞ seen so far, and at least the loading's
+//    static deflection ‖K⁻¹F‖∞ at t_0 and t_end (a load applied suddenly to a beam at rest);
+//    the next step is
 //    Δt · clamp(0.9 (tol S/‖e‖∞)^{1/3}, 0.2, 2) (no increase right after a rejection).
 // Every run, whatever its control, accumulates the same estimate, so every summary reports an
 // estimated error.

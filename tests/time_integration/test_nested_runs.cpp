@@ -30,13 +30,15 @@ constexpr db::Section kBeam{0.018389, 0.098288};
 constexpr double kTip = 0.024;  // m
 
 
-/// Tip deflections at the nodes, every 10 ms (constant step 1e-3 s lands on the samples).
-std::vector<std::vector<double>> run(const db::ModelSpec& spec, const std::vector<int>& nodes) {
+/// Tip deflections at the nodes, every 10 ms (constant step 1e-3 s lands on the samples), up to
+/// t_end (s; the profile's τ = 1.2 s unless a test needs less).
+std::vector<std::vector<double>> run(const db::ModelSpec& spec, const std::vector<int>& nodes,
+                                     const double t_end = 1.2) {
   const db::Model model(spec);
   const flexb::dyn::BeamSystem system{model};
   const double L0 = spec.profile->at(0.0).L;
   integ::Options o;
-  o.t_end = 1.2;
+  o.t_end = t_end;
   o.dt = 1e-3;
   o.output_interval = 0.01;
   std::vector<std::vector<double>> out(nodes.size());
@@ -174,14 +176,15 @@ TEST(NestedRuns, TipMassOnEitherEndSlowsThatEnd) {
     n.beam_length = 1.7;
     return n;
   }();
+  constexpr double kSpan = 0.4;  // s: both tips' first crossings (≤ 0.28 s) lie within it
   const auto with_mass = [&](const bool left) {
     db::ModelSpec s = nested(ns.envelope);
     s.tip_mass = 0.1 * kBeam.rho_A * (left ? 1.05 : 0.35);
     s.tip_node = left ? db::left_tip_node(ns) : -1;
     s.effects.tip_mass = true;
-    return run(s, {12, 0});
+    return run(s, {12, 0}, kSpan);
   };
-  const auto none = run(nested(ns.envelope), {12, 0});
+  const auto none = run(nested(ns.envelope), {12, 0}, kSpan);
   const auto right = with_mass(false);
   const auto left = with_mass(true);
   EXPECT_GT(first_crossing(right[0]), first_crossing(none[0]));
