@@ -20,12 +20,20 @@ Kinds:
   checks          checks.csv of flexb verify --report: |computed - published| / tolerance
   balances        history.csv of flexb run --invariants: both sides of the transverse (4.7),
                   tangential (4.6) momentum balances and of the H_tt evolution (2.42)
-  run             history.csv of flexb run: tip deflection, L and energy in one figure, and
-                  the balances when the history has their columns
+  run             history.csv of flexb run: tip deflection, L and energy in one figure, the
+                  balances when the history has their columns, and the snapshots of the
+                  deflected beam when a field.csv is beside the history
   sweep-curves    map data of flexb sweep over one key (key, then quantities): one panel per
                   quantity against the key (a logarithmic axis when the values are)
   sweep-map       map data of flexb sweep over two keys (key1, key2, then quantities): a heat
                   map of each quantity over the grid (blank where a point failed)
+  snapshots       field.csv of flexb run (t, node, X, y, ...): the deflected beam y(X) at six
+                  instants spread evenly over the run (fewer when it has fewer rows), in one
+                  panel with a legend of the times; between the nodes the elements' cubic
+                  Hermite interpolant of the nodal y and slopes
+  animation       field.csv: the deflected beam as an animated GIF (the output's name must end
+                  in .gif; at most 80 frames spread evenly over the run, 10 per second, fixed axes); needs Pillow
+                  (Debian: python3-pil)
 The PNG is written to a temporary name and renamed, so a failed plot leaves no file. Its
 text chunks record the title ("Title"), every axis label ("flexb-axes", "; "-separated) and the
 marks drawn ("flexb-marks": "label U=value type" each, "; "-separated).
@@ -36,11 +44,17 @@ import math
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.colors  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.animation  # noqa: E402
+    import matplotlib.colors  # noqa: E402
+    import matplotlib.pyplot as plt  # noqa: E402
+except ImportError as missing:
+    print(f"plot.py: cannot import matplotlib ({missing}); install python3-matplotlib and "
+          "python3-pil (tools/setup)", file=sys.stderr)
+    sys.exit(1)
 
 
 def read(path):
@@ -246,9 +260,12 @@ def balances(header, rows, fig):
     balance_axes(header, rows, [fig.add_subplot(3, 1, i) for i in (1, 2, 3)])
 
 
-def run(header, rows, fig):
+def run(header, rows, fig, opts=None):
+    """The panels of a run; with opts["field"] (a field.csv) the deflected beam's snapshots
+    last."""
+    field = (opts or {}).get("field")
     with_balances = all(name in header for _, lhs, rhs in BALANCES for name in [lhs] + rhs)
-    n = 6 if with_balances else 3
+    n = (6 if with_balances else 3) + (1 if field else 0)
     t = column(header, rows, "t")
     panels = [("tip_y", "tip deflection [m]", "tab:blue"),
               ("L", "protruding length L [m]", "tab:orange"),
@@ -265,6 +282,9 @@ def run(header, rows, fig):
         balance_axes(header, rows, [fig.add_subplot(n, 1, i, sharex=first) for i in (4, 5, 6)])
     else:
         fig.axes[-1].set_xlabel("time t [s]")
+    if field:
+        field_header, field_rows = read(field)
+        snapshot_axes(field_header, field_rows, fig.add_subplot(n, 1, n))
 
 
 def floats(header, rows, i):
@@ -337,10 +357,116 @@ def sweep_map(header, rows, fig):
             ax.set_yscale("log")
 
 
+def field_frames(header, rows):
+    """The frames of a field.csv: [(t, X list, y list, slope list)], one per instant (a frame
+    starts at node 0)."""
+    t, node = column(header, rows, "t"), column(header, rows, "node")
+    X, y = column(header, rows, "X"), column(header, rows, "y")
+    slope = column(header, rows, "slope")
+    frames = []
+    for i in range(len(rows)):
+        if node[i] == 0 or not frames:
+            frames.append((t[i], [], [], []))
+        frames[-1][1].append(X[i])
+        frames[-1][2].append(y[i])
+        frames[-1][3].append(slope[i])
+    return frames
+
+
+def hermite_curve(X, y, slope, points=8):
+    """The deflected shape between the nodes as the elements have it: on each element the
+    cubic Hermite interpolant of the nodal y and slopes (Sec. 3.1), `points` samples each."""
+    xs, ys = [X[0]], [y[0]]
+    for i in range(len(X) - 1):
+        l = X[i + 1] - X[i]
+        for k in range(1, points + 1):
+            s = k / points
+            h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
+            h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+            xs.append(X[i] + s * l)
+            ys.append(h00 * y[i] + h10 * l * slope[i] + h01 * y[i + 1] + h11 * l * slope[i + 1])
+    return xs, ys
+
+
+def spread(frames, count):
+    """count frames spread evenly in time over frames (the nearest to each instant, each once),
+    the first and the last included."""
+    if len(frames) <= count:
+        return frames
+    t0, t1 = frames[0][0], frames[-1][0]
+    picked = []
+    for k in range(count):
+        target = t0 + (t1 - t0) * k / (count - 1)
+        best = min(range(len(frames)), key=lambda i: abs(frames[i][0] - target))
+        if best not in picked:
+            picked.append(best)
+    return [frames[i] for i in sorted(picked)]
+
+
+def beam_axes(ax, frames):
+    """The axes of the deflected beam: labels with units, the root's wall at X = 0."""
+    ax.axvline(0.0, color="black", linewidth=2.0)
+    ax.axhline(0.0, color="grey", linewidth=0.6)
+    ax.set_xlabel("distance from the root X [m]")
+    ax.set_ylabel("deflection y [m]")
+    ax.grid(True, alpha=0.3)
+    xs = [x for f in frames for x in f[1]]
+    ys = [abs(v) for f in frames for v in f[2] if math.isfinite(v)]
+    reach = max(ys) if ys and max(ys) > 0 else 1.0
+    ax.set_xlim(min(xs + [0.0]) - 0.02 * (max(xs) - min(xs + [0.0])),
+                max(xs) + 0.02 * (max(xs) - min(xs + [0.0])))
+    ax.set_ylim(-1.1 * reach, 1.1 * reach)
+
+
+def snapshot_axes(header, rows, ax):
+    frames = spread(field_frames(header, rows), 6)
+    colours = plt.get_cmap("viridis")
+    for k, (t, X, y, slope) in enumerate(frames):
+        colour = colours(k / max(1, len(frames) - 1))
+        ax.plot(*hermite_curve(X, y, slope), color=colour, label=f"t = {t:.4g} s")
+        ax.plot(X, y, "o", markersize=3, color=colour)
+    beam_axes(ax, frames)
+    ax.legend(fontsize="small", loc="best")
+    ax.set_title(f"Deflected beam at {len(frames)} instants", fontsize="medium")
+
+
+def snapshots(header, rows, fig):
+    snapshot_axes(header, rows, fig.add_subplot(1, 1, 1))
+
+
+def animation(header, rows, gif, opts):
+    """The field as a GIF written to gif (a temporary name: the caller renames it)."""
+    if not matplotlib.animation.PillowWriter.isAvailable():
+        raise ValueError("the GIF writer needs Pillow: install python3-pil (tools/setup)")
+    frames = spread(field_frames(header, rows), 80)
+    fig = plt.figure(figsize=(8.0, 4.5))
+    ax = fig.add_subplot(1, 1, 1)
+    beam_axes(ax, frames)
+    line, = ax.plot([], [], color="tab:blue")
+    nodes, = ax.plot([], [], "o", markersize=3, color="tab:blue")
+    label = ax.set_title("", fontsize="medium")
+    if opts.get("title"):
+        fig.suptitle(opts["title"])
+
+    def show(k):
+        t, X, y, slope = frames[k]
+        line.set_data(*hermite_curve(X, y, slope))
+        nodes.set_data(X, y)
+        label.set_text(f"Deflected beam, t = {t:.4g} s (tip X = {X[-1]:.4g} m)")
+        return line, nodes, label
+
+    fig.tight_layout()
+    movie = matplotlib.animation.FuncAnimation(fig, show, frames=len(frames), blit=False)
+    movie.save(gif, writer=matplotlib.animation.PillowWriter(fps=10), dpi=80)
+    plt.close(fig)
+    return len(frames)
+
+
 KINDS = {"history": history, "energy": energy, "loci": loci,
          "work-precision": work_precision, "checks": checks, "balances": balances, "run": run,
-         "sweep-curves": sweep_curves, "sweep-map": sweep_map}
-HEIGHTS = {"balances": 9.0, "run": 12.0, "loci": 7.0}
+         "sweep-curves": sweep_curves, "sweep-map": sweep_map, "snapshots": snapshots,
+         "animation": None}
+HEIGHTS = {"balances": 9.0, "run": 12.0, "loci": 7.0, "snapshots": 5.0}
 
 
 OPTIONS = {"--title": "title", "--marks": "marks", "--x-label": "x_label", "--y-unit": "y_unit"}
@@ -373,19 +499,43 @@ def metadata(fig, opts):
     return text
 
 
+def temporary(path):
+    """The temporary name beside path that a plot is written to before it is renamed."""
+    return os.path.join(os.path.dirname(os.path.abspath(path)),
+                        "." + os.path.basename(path) + f".tmp-{os.getpid()}" +
+                        os.path.splitext(path)[1])
+
+
 def draw(kind, csv_path, png, opts):
     try:
         header, rows = read(csv_path)
         if not rows:
             raise ValueError(f"{csv_path}: no data rows")
+        if kind == "animation":
+            if not png.endswith(".gif"):
+                raise ValueError(f"{png}: an animation is a GIF (a name ending in .gif)")
+            tmp = temporary(png)
+            try:
+                animation(header, rows, tmp, opts)
+                os.replace(tmp, png)
+            finally:
+                if os.path.exists(tmp):
+                    os.remove(tmp)
+            return 0
         height = HEIGHTS.get(kind, 2.0 + (0.16 * len(rows) if kind == "checks" else
                                           4.0 if kind == "work-precision" else
                                           3.0 * (len(header) - 2) if kind == "sweep-curves" else
                                           4.0 * (len(header) - 3) if kind == "sweep-map" else
                                           2.0))
+        if kind == "run" and os.path.exists(
+                os.path.join(os.path.dirname(os.path.abspath(csv_path)), "field.csv")):
+            height += 3.0
         fig = plt.figure(figsize=(8.0, min(height, 45.0)))
         if kind == "loci":
             loci(header, rows, fig, opts)
+        elif kind == "run":
+            beside = os.path.join(os.path.dirname(os.path.abspath(csv_path)), "field.csv")
+            run(header, rows, fig, {"field": beside} if os.path.exists(beside) else {})
         else:
             KINDS[kind](header, rows, fig)
         if opts.get("title"):
@@ -393,12 +543,11 @@ def draw(kind, csv_path, png, opts):
             own = own.get_text() if own is not None else ""
             fig.suptitle(opts["title"] + (f"\n{own}" if own else ""))
         fig.tight_layout()
-        tmp = os.path.join(os.path.dirname(os.path.abspath(png)),
-                           "." + os.path.basename(png) + f".tmp-{os.getpid()}.png")
+        tmp = temporary(png)
         fig.savefig(tmp, dpi=120, metadata=metadata(fig, opts))
         plt.close(fig)
         os.replace(tmp, png)
-    except (OSError, ValueError, IndexError) as e:
+    except (OSError, ValueError, IndexError, RuntimeError) as e:
         print(f"plot.py {kind}: {e}", file=sys.stderr)
         return 1
     return 0

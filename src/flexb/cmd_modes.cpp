@@ -1,11 +1,13 @@
-// flexb modes SCENE [--json] [--length L | --sweep-length N [--csv FILE]] [--modes K]: natural
-// frequencies of the stationary beam at L = L(t_start), at a given L, or along L(t) over the
-// scene's time span, with the scene's supports, tip mass and damping (Sec. 4.1, 5.2; SRS
-// Sec. 3.4). Warnings (standard error, exit status 0): overdamped modes, modes the mesh does not
-// resolve.
+// flexb modes SCENE [--json] [--length L [--shapes FILE] | --sweep-length N [--csv FILE]]
+// [--modes K]: natural frequencies of the stationary beam at L = L(t_start), at a given L, or
+// along L(t) over the scene's time span, with the scene's supports, tip mass and damping
+// (Sec. 4.1, 5.2; SRS Sec. 3.4); at one length also the modes' shapes at the nodes (JSON
+// "shapes", CSV --shapes). Warnings (standard error, exit status 0): overdamped modes, modes the
+// mesh does not resolve.
 #include "contracts/contracts.hpp"
 #include "data_base/data_base.hpp"
 #include "dynamic_equations/beam_system.hpp"
+#include "dynamic_equations/mode_shapes.hpp"
 #include "flexb/analyses.hpp"
 #include "flexb/command.hpp"
 #include "linear_algebra/linear_algebra.hpp"
@@ -93,6 +95,7 @@ struct ModesOptions {
   const CLI::Option* length_option = nullptr;  // given or not: L(t_start) when not
   int sweep = 0;           // --sweep-length N: N instants from time.start to time.end; 0: none
   std::string csv;         // --csv FILE: the sweep as CSV
+  std::string shapes;      // --shapes FILE: the mode shapes at one length as CSV
   int modes = 0;           // --modes K: the K lowest modes; 0: every mode of the model
 };
 
@@ -215,18 +218,75 @@ void set_table(out::Json& j, const ModalTable& t) {
   }
 }
 
+/// What "normalisation" says of the shapes (dyn::mode_shapes; docs/outputs.md).
+constexpr const char* kShapesNormalisation = "max_abs_y";
+
+/// The shapes of the table's modes at L (the eigen-solve behind t succeeded at L).
+dyn::ModeShapes shapes_at(const db::Model& model, const double L, const ModalTable& t) {
+  return dyn::mode_shapes(model, L, dyn::natural_frequencies(model, L),
+                          static_cast<int>(t.omega.size()));
+}
+
+/// "shapes": the normalisation and, per beam, its nodes, X_m and y, slope_per_m per mode.
+out::Json shapes_json(const dyn::ModeShapes& shapes) {
+  out::Json beams{out::Json::Array{}};
+  for (const dyn::BeamShape& b : shapes.beams) {
+    out::Json y{out::Json::Array{}};
+    out::Json slope{out::Json::Array{}};
+    for (std::size_t k = 0; k < b.y.size(); ++k) {
+      y.push(out::Json::numbers(b.y[k]));
+      slope.push(out::Json::numbers(b.slope[k]));
+    }
+    const std::vector<double> nodes(b.nodes.begin(), b.nodes.end());
+    out::Json beam;
+    beam.set("name", b.name).set("nodes", out::Json::numbers(nodes));
+    beam.set("X_m", out::Json::numbers(b.X)).set("y", std::move(y));
+    beam.set("slope_per_m", std::move(slope));
+    beams.push(std::move(beam));
+  }
+  out::Json j;
+  j.set("normalisation", kShapesNormalisation).set("beams", std::move(beams));
+  return j;
+}
+
+/// The CSV of --shapes: one row per mode, beam and node (mode, omega_rad_s, beam, node, X_m,
+/// y, slope_per_m), modes ascending, each beam's nodes left to right.
+void write_shapes_csv(const dyn::ModeShapes& shapes, const ModalTable& t,
+                      const std::string& path) {
+  out::AtomicFile file(path);
+  out::CsvWriter csv(file.stream(),
+                     {"mode", "omega_rad_s", "beam", "node", "X_m", "y", "slope_per_m"});
+  for (std::size_t k = 0; k < t.omega.size(); ++k) {
+    for (const dyn::BeamShape& b : shapes.beams) {
+      for (std::size_t i = 0; i < b.nodes.size(); ++i) {
+        csv.row({static_cast<int>(k + 1), t.omega[k], std::string_view(b.name), b.nodes[i],
+                 b.X[i], b.y[k][i], b.slope[k][i]});
+      }
+    }
+  }
+  file.commit();
+}
+
 int run_at_length(const scene::Scene& s, const db::Model& model, const ModesOptions& o) {
   const bool given = o.length_option != nullptr && o.length_option->count() > 0;
   const double L = given ? length_of(s, o.length) : s.derived.L;
+  o.scene.refuse_as_output(o.shapes, "--shapes");
   const std::optional<ModalTable> t = table_at(s, model, L, o.modes);
   if (!t) {
     return kAnalysisSaysNo;
   }
   warn({*t}, model.n_elements());
+  const std::optional<dyn::ModeShapes> shapes =
+      o.json || !o.shapes.empty() ? std::optional(shapes_at(model, L, *t)) : std::nullopt;
+  if (!o.shapes.empty()) {
+    write_shapes_csv(*shapes, *t, o.shapes);
+    print_written(o.shapes, o.json);
+  }
   if (o.json) {
     out::Json j = scene_json(s, model);
     j.set("L", L).set("L_from", given ? "--length" : "L(t_start)");
     set_table(j, *t);
+    j.set("shapes", shapes_json(*shapes));
     return print_result(j.dump());
   }
   std::cout << "Natural frequencies of " << s.file << " at L = " << out::format_double(L)
@@ -321,6 +381,7 @@ int run_length_sweep(const scene::Scene& s, const db::Model& model, const ModesO
   warn(tables, model.n_elements());
   if (!o.csv.empty()) {
     write_sweep_csv(rows, o.csv);
+    print_written(o.csv, o.json);
   }
   if (o.json) {
     out::Json j = scene_json(s, model);
@@ -351,8 +412,10 @@ int run_modes(const ModesOptions& o) {
 void add_options(CLI::App& cmd, ModesOptions& o) {
   add_scene_argument(cmd, o.scene);
   cmd.add_flag("--json", o.json,
-               "Print one JSON object: L, frequencies_rad_s, frequencies_hz (ascending) and, "
-               "with damping, damping_ratios; with --sweep-length a \"sweep\" array of rows");
+               "Print one JSON object: L, frequencies_rad_s, frequencies_hz (ascending), with "
+               "damping damping_ratios, and the modes' \"shapes\" at the nodes (each beam's "
+               "X_m, y and slope_per_m per mode, largest |y| 1); with --sweep-length a "
+               "\"sweep\" array of rows (no shapes)");
   cmd.add_flag("-q,--quiet", o.quiet, "No progress line on standard error (none is drawn)");
   auto* length = cmd.add_option("--length", o.length,
                                 "The protruding length L [m] of the stationary beam (default: "
@@ -368,6 +431,13 @@ void add_options(CLI::App& cmd, ModesOptions& o) {
                  "(and xi_k with damping) for each mode k")
       ->check(non_empty_path())
       ->needs(sweep);
+  cmd.add_option("--shapes", o.shapes,
+                 "Write the modes' shapes at the nodes as CSV: mode, omega_rad_s, beam (\"beam\", "
+                 "with an [envelope] also \"envelope\"), node, X_m (from the root), y and "
+                 "slope_per_m, each mode scaled to a largest |y| of 1 (that node +1); --json "
+                 "carries them as \"shapes\". Not with --sweep-length")
+      ->check(non_empty_path())
+      ->excludes(sweep);
   cmd.add_option("--modes", o.modes,
                  "Print the K lowest modes (0, the default: every mode of the model); a mode "
                  "above half the element count draws a warning (not resolved by the mesh)")

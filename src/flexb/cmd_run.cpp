@@ -1,5 +1,6 @@
-// flexb run SCENE --out DIR [--invariants] [--quiet] [--plot[=FILE]]: the time history of a
-// beam scene (SRS Sec. 3.4 "flexb run"; outputs in docs/outputs.md).
+// flexb run SCENE --out DIR [--invariants] [--field] [--quiet] [--plot[=FILE]]
+// [--animate[=FILE]]: the time history of a beam scene (SRS Sec. 3.4 "flexb run"; outputs in
+// docs/outputs.md).
 //
 // Writes DIR/history.csv (streamed: one row per output interval, at t_start and at the end; the
 // file appears under its final name only when the run stops) and then DIR/summary.json (status,
@@ -11,6 +12,7 @@
 // invariants (invariants), the files (output).
 #include "data_base/data_base.hpp"
 #include "data_base/nested.hpp"
+#include "data_base/nodes.hpp"
 #include "dynamic_equations/beam_system.hpp"
 #include "dynamic_equations/static_shape.hpp"
 #include "flexb/analyses.hpp"
@@ -43,12 +45,28 @@ struct RunOptions {
   std::string out;
   bool invariants = false;
   bool field = false;
+  std::string animation;                 // --animate=FILE (empty: animation.gif in --out)
+  const CLI::Option* animate = nullptr;  // given or not
   AnalysisOptions analysis;
+
+  /// The animation's GIF, when --animate is given: FILE relative to the output directory
+  /// unless absolute, else DIR/animation.gif (the --plot[=FILE] convention).
+  [[nodiscard]] bool animated() const { return animate != nullptr && animate->count() > 0; }
+  [[nodiscard]] std::filesystem::path animation_target(const std::filesystem::path& dir) const {
+    if (animation.empty()) {
+      return dir / "animation.gif";
+    }
+    const std::filesystem::path file(animation);
+    return file.is_absolute() ? file : dir / file;
+  }
+  /// field.csv is written with --field, and for the snapshots of --plot and --animate.
+  [[nodiscard]] bool writes_field() const { return field || analysis.plot() || animated(); }
 };
 
 /// The files a run writes into its directory (removed first when the directory is reused).
-const std::vector<std::string> kRunFiles{"history.csv", "summary.json", "field.csv",
-                                          "history.png", "energy.png", "balances.png"};
+const std::vector<std::string> kRunFiles{"history.csv",  "summary.json", "field.csv",
+                                          "history.png",  "energy.png",   "balances.png",
+                                          "snapshots.png", "animation.gif"};
 
 /// summary.json's "status": "completed" or why not.
 const char* status_name(const integ::Status s) {
@@ -148,17 +166,25 @@ struct RowStats {
   long rows = 0;
 };
 
-/// The plots of --plot: history.png and energy.png (balances.png with --invariants) in the run
-/// directory; --plot=FILE one figure of them all (AnalysisOptions::plot_target).
+/// The plots of --plot: history.png, energy.png (balances.png with --invariants) and
+/// snapshots.png (from field.csv) in the run directory; --plot=FILE one figure of them all
+/// (AnalysisOptions::plot_target); --animate the GIF of the field.
 std::vector<out::PlotJob> plot_jobs(const RunOptions& o, const std::filesystem::path& csv) {
   const std::filesystem::path dir = csv.parent_path();
-  if (!o.analysis.plot_file().empty()) {
-    return {{out::PlotKind::run, csv, o.analysis.plot_target(dir, "")}};
+  const std::filesystem::path field = dir / "field.csv";
+  std::vector<out::PlotJob> jobs;
+  if (o.analysis.plot() && !o.analysis.plot_file().empty()) {
+    jobs.push_back({out::PlotKind::run, csv, o.analysis.plot_target(dir, "")});
+  } else if (o.analysis.plot()) {
+    jobs.push_back({out::PlotKind::history, csv, dir / "history.png"});
+    jobs.push_back({out::PlotKind::energy, csv, dir / "energy.png"});
+    if (o.invariants) {
+      jobs.push_back({out::PlotKind::balances, csv, dir / "balances.png"});
+    }
+    jobs.push_back({out::PlotKind::snapshots, field, dir / "snapshots.png"});
   }
-  std::vector<out::PlotJob> jobs{{out::PlotKind::history, csv, dir / "history.png"},
-                                 {out::PlotKind::energy, csv, dir / "energy.png"}};
-  if (o.invariants) {
-    jobs.push_back({out::PlotKind::balances, csv, dir / "balances.png"});
+  if (o.animated()) {
+    jobs.push_back({out::PlotKind::animation, field, o.animation_target(dir)});
   }
   return jobs;
 }
@@ -239,34 +265,30 @@ private:
   RowStats stats_;
 };
 
-/// Writes field.csv (--field): at each history row, every node of the beam from the root (node 0)
-/// to the tip, its distance X from the root, its deflection y and slope dy/dX (0 where the DOF
-/// is constrained). Rows are streamed, as the history's.
+/// Writes field.csv (--field): at each history row, every node of the beam (db::beam_nodes'
+/// "beam": from the root to the tip; a nested beam's moving beam from its left end, whose nested
+/// part carries the envelope's nodes) with its distance X from the root (db::node_positions),
+/// its deflection y and slope dy/dX (0 where the DOF is constrained). Rows are streamed, as the
+/// history's.
 class FieldRows {
 public:
   FieldRows(const db::Model& model, std::ostream& out)
-      : model_(model), csv_(out, {"t", "node", "X", "y", "slope"}) {}
+      : model_(model),
+        nodes_(db::beam_nodes(model).front().nodes),
+        csv_(out, {"t", "node", "X", "y", "slope"}) {}
 
   void write(const integ::State& st) {
-    const db::AxialState axial = model_.axial_state(st.t);
-    double X = 0.0;
-    node_row(st, 0, model_.elements().front().nodes[0], X);
-    for (int e = 0; e < model_.n_elements(); ++e) {
-      X += model_.kinematics(e, axial).l;
-      node_row(st, e + 1, model_.elements()[static_cast<std::size_t>(e)].nodes[1], X);
+    const std::vector<double> X = db::node_positions(model_, model_.axial_state(st.t).L);
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const int node = nodes_[i];
+      csv_.row({st.t, static_cast<int>(i), X[static_cast<std::size_t>(node)],
+                db::nodal_value(model_, st.y, node, 0), db::nodal_value(model_, st.y, node, 1)});
     }
   }
 
 private:
-  [[nodiscard]] double dof_value(const la::Vector& y, const int node, const int dof) const {
-    const la::Index f = model_.free_dof(model_.node_dof(node, dof));
-    return f < 0 ? 0.0 : y(f);
-  }
-  void node_row(const integ::State& st, const int index, const int node, const double X) {
-    csv_.row({st.t, index, X, dof_value(st.y, node, 0), dof_value(st.y, node, 1)});
-  }
-
   const db::Model& model_;
+  std::vector<int> nodes_;
   out::CsvWriter csv_;
 };
 
@@ -316,22 +338,31 @@ out::Json summary_json(const scene::Scene& s, const integ::Options& options,
 int finish(const RunOptions& o, const scene::Scene& s, const std::filesystem::path& csv_path,
            const integ::Summary& r) {
   print_written(csv_path);
-  if (o.field) {
+  if (o.writes_field()) {
     print_written(csv_path.parent_path() / "field.csv");
   }
   print_written(csv_path.parent_path() / "summary.json");
-  if (o.analysis.plot()) {
-    out::PlotLabels labels;
-    labels.title = plot_title(s);
-    const std::vector<out::PlotJob> jobs = plot_jobs(o, csv_path);
-    const out::PlotResult p = out::plot(jobs, labels);
-    if (!p.ok) {
-      std::cerr << "flexb run: no plot: " << p.message << "\n";
+  out::PlotLabels labels;
+  labels.title = plot_title(s);
+  std::vector<out::PlotJob> plots = plot_jobs(o, csv_path);
+  // The animation in its own call: a failure of its GIF writer (no python3-pil) keeps the PNGs.
+  std::vector<out::PlotJob> animation;
+  if (!plots.empty() && plots.back().kind == out::PlotKind::animation) {
+    animation.push_back(plots.back());
+    plots.pop_back();
+  }
+  for (const std::vector<out::PlotJob>* jobs : {&plots, &animation}) {
+    if (jobs->empty()) {
+      continue;
     }
-    for (const out::PlotJob& j : jobs) {
-      if (p.ok) {
-        print_written(j.png);
-      }
+    const out::PlotResult p = out::plot(*jobs, labels);
+    if (!p.ok) {
+      std::cerr << "flexb run: no " << (jobs == &animation ? "animation" : "plot") << ": "
+                << p.message << "\n";
+      continue;
+    }
+    for (const out::PlotJob& job : *jobs) {
+      print_written(job.png);
     }
   }
   if (r.status != integ::Status::completed) {
@@ -345,10 +376,9 @@ int finish(const RunOptions& o, const scene::Scene& s, const std::filesystem::pa
 
 int run_run(const RunOptions& o) {
   const scene::Scene s = o.scene.read();
-  if (o.analysis.plot()) {
-    for (const out::PlotJob& j : plot_jobs(o, std::filesystem::path(o.out) / "history.csv")) {
-      o.scene.refuse_as_output(j.png.string(), "--plot");
-    }
+  for (const out::PlotJob& j : plot_jobs(o, std::filesystem::path(o.out) / "history.csv")) {
+    o.scene.refuse_as_output(j.png.string(),
+                             j.kind == out::PlotKind::animation ? "--animate" : "--plot");
   }
   scene::require_beam_scene(s, "flexb run", true);
   const bool free_tip = s.tip.support == scene::Support::free;
@@ -360,11 +390,6 @@ int run_run(const RunOptions& o) {
     throw s.error("rotation", "a rotating frame",
                   "no [rotation] with --invariants (the balances of Sec. 2.2 are stated for a "
                   "wall at rest)");
-  }
-  if (o.field && s.envelope) {
-    throw s.error("envelope", "a table",
-                  "no [envelope] with --field (field.csv is written for a beam protruding from "
-                  "a rigid wall; a nested beam's parts have no common X yet)");
   }
   if (o.invariants && s.envelope) {
     throw s.error("envelope", "a table",
@@ -386,7 +411,7 @@ int run_run(const RunOptions& o) {
   HistoryRows rows(model, history.stream(), o.invariants, free_tip);
   std::optional<out::AtomicFile> field_file;
   std::optional<FieldRows> field;
-  if (o.field) {
+  if (o.writes_field()) {
     field_file.emplace(dir / "field.csv");
     field.emplace(model, field_file->stream());
   }
@@ -440,12 +465,22 @@ Registration register_run(CLI::App& app) {
                      "root reaction (4.7); Q, dQ/dt and its right-hand side (4.6); H_tt, dH_tt/dt "
                      "and its right-hand side (2.42)");
         cmd.add_flag("--field", opts.field,
-                     "Also write DIR/field.csv: every node (root 0 to tip) at every history row "
-                     "(t, node, X, y, slope)");
+                     "Also write DIR/field.csv: every node (root 0 to tip; with an [envelope] "
+                     "the moving beam from its left end) at every history row (t, node, X, y, "
+                     "slope); --plot and --animate write it too");
         opts.analysis.add_to(
-            cmd, "Draw history.png and energy.png (balances.png with --invariants) into --out; "
-                 "--plot=FILE: one figure of them all into FILE (relative to --out unless "
-                 "absolute)");
+            cmd, "Draw history.png, energy.png (balances.png with --invariants) and "
+                 "snapshots.png (the deflected beam at six instants, from field.csv) into "
+                 "--out; --plot=FILE: one figure of them all into FILE (relative to --out "
+                 "unless absolute)");
+        opts.animate =
+            cmd.add_option("--animate", opts.animation,
+                           "Also draw the deflected beam as an animated GIF (at most 80 frames "
+                           "over the run, 10 per second; matplotlib with python3-pil): "
+                           "DIR/animation.gif, or --animate=FILE.gif (relative to --out unless "
+                           "absolute)")
+                ->type_name("[FILE]")
+                ->expected(0, 1);
       },
       run_run);
 }

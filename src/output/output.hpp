@@ -218,6 +218,8 @@ enum class PlotKind {
                    ///< dP_dt, shear_root, root_reaction, dQ_dt, Q_rhs, dH_dt, H_rhs)
   sweep_curves,    ///< a sweep over one key: each quantity against it (key, quantities …)
   sweep_map,       ///< a sweep over two keys: a heat map of each quantity (key1, key2, …)
+  snapshots,       ///< the deflected beam y(X) at six instants (field.csv: t, node, X, y, slope)
+  animation,       ///< the deflected beam as an animated GIF (field.csv; the target ends in .gif)
 };
 
 [[nodiscard]] const char* to_string(PlotKind kind);

@@ -35,6 +35,10 @@ const char* to_string(const PlotKind kind) {
       return "sweep-curves";
     case PlotKind::sweep_map:
       return "sweep-map";
+    case PlotKind::snapshots:
+      return "snapshots";
+    case PlotKind::animation:
+      return "animation";
   }
   return "?";
 }

@@ -1,4 +1,4 @@
-flexb_test(NAME test_dynamic_equations SOURCES test_dynamic_equations.cpp
+flexb_test(NAME test_dynamic_equations SOURCES test_dynamic_equations.cpp test_mode_shapes.cpp
            USES dynamic_equations data_base rayleigh_damping linear_solvers)
 # A separate executable: it links the allocation-counting operator new of tests/support.
 flexb_test(NAME test_assembly_allocations SOURCES test_assembly_allocations.cpp

@@ -185,3 +185,110 @@ TEST(ModesCommand, WarnsAboutOverdampedAndUnresolvedModes) {
   EXPECT_EQ(s.status, 0) << s.err;
   EXPECT_EQ(s.err, "");  // ξ1 = 0.3, ξ2 = 0.9 at every L (refitted to modes 1, 2 at each L)
 }
+
+namespace {
+
+/// The first inner array of the JSON array of arrays after the first "key": ([[a, b], …] →
+/// a, b); empty when absent.
+std::vector<double> first_row_of(const std::string& json, const std::string& key) {
+  std::vector<double> out;
+  std::size_t at = flexb::testing::json_value_at(json, key);
+  if (at >= json.size() || json[at] != '[') {
+    return out;
+  }
+  at = json.find('[', at + 1);
+  const std::size_t end = json.find(']', at);
+  if (at == std::string::npos || end == std::string::npos) {
+    return out;
+  }
+  const std::string row = json.substr(at + 1, end - at - 1);
+  for (std::size_t p = 0; p < row.size();) {
+    char* next = nullptr;
+    const double x = std::strtod(row.c_str() + p, &next);
+    if (next == row.c_str() + p) {
+      ++p;
+      continue;
+    }
+    out.push_back(x);
+    p = static_cast<std::size_t>(next - row.c_str());
+  }
+  return out;
+}
+
+}  // namespace
+
+// @req R-CLI-19
+// --length 1 --modes 3 --shapes on the 10-element cantilever: 3 × 11 rows (mode, beam, node)
+// with the header documented; mode 1's tip row y = 1 exactly (the max-|y| scaling falls at a
+// cantilever's tip) at X_m = 1 (10 element lengths of 0.1 m summed: 1e-15 m), the root rows y 0
+// and slope 0 exactly (clamped DOFs); the omega column equals the JSON's frequency (the same
+// solve, round-trip numbers) and mode 1's y in the JSON equal the CSV's (round-trip numbers).
+// "wrote FILE" names the CSV (on standard error with --json).
+TEST(ModesCommand, ShapesAreWrittenAsJsonAndCsv) {
+  const fs::path dir = flexb::testing::fresh_dir("ModesCommand", "shapes");
+  const fs::path csv = dir / "shapes.csv";
+  const auto r = run_flexb({"modes", kSimilarity, "--length", "1", "--modes", "3", "--json",
+                            "--shapes", csv.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "wrote " + csv.string())) << r.err;
+  EXPECT_EQ(flexb::testing::json_string(r.out, "normalisation"), "max_abs_y") << r.out;
+  EXPECT_EQ(flexb::testing::json_string(r.out, "name"), "beam") << r.out;
+  const auto c = flexb::testing::read_csv(csv);
+  const std::vector<std::string> header{"mode", "omega_rad_s", "beam", "node", "X_m", "y",
+                                        "slope_per_m"};
+  ASSERT_EQ(c.header, header);
+  ASSERT_EQ(c.rows.size(), 33U);
+  const std::vector<double>& tip = c.rows[10];
+  EXPECT_EQ(tip[0], 1.0);
+  EXPECT_EQ(tip[3], 10.0);
+  EXPECT_TRUE(flexb::testing::near(tip[4], 1.0, 1e-15));
+  EXPECT_EQ(tip[5], 1.0);
+  EXPECT_EQ(tip[1], first_in_array(r.out, "frequencies_rad_s"));
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::vector<double>& root = c.rows[11 * k];
+    EXPECT_EQ(root[0], static_cast<double>(k + 1));
+    EXPECT_EQ(root[5], 0.0);
+    EXPECT_EQ(root[6], 0.0);
+  }
+  const std::vector<double> y1 = first_row_of(r.out, "y");
+  ASSERT_EQ(y1.size(), 11U) << r.out;
+  for (std::size_t i = 0; i < 11; ++i) {
+    EXPECT_EQ(y1[i], c.rows[i][5]) << i;
+  }
+  const auto text = run_flexb({"modes", kSimilarity, "--modes", "2", "--shapes", csv.string()});
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_TRUE(contains(text.out, "wrote " + csv.string())) << text.out;
+}
+
+// @req R-CLI-19
+// A simply-supported nested scene (4 left, 4 nested, 4 extruding elements: 13 beam nodes; the
+// envelope's 5 nodes are nested ones): the JSON names both beams, the CSV has 18 rows per mode,
+// and each envelope row's y equals the beam row's at the same node exactly (shared DOFs).
+// --shapes with --sweep-length and --shapes naming the scene are bad input (exit 2).
+TEST(ModesCommand, NestedShapesGiveBothBeams) {
+  const fs::path dir = flexb::testing::fresh_dir("ModesCommand", "nested-shapes");
+  const fs::path csv = dir / "shapes.csv";
+  const std::string nested = kModesScenes + "ch4-nested-soft.toml";
+  const auto r = run_flexb({"modes", nested, "--modes", "2", "--json", "--shapes", csv.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "\"name\": \"beam\"")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\"name\": \"envelope\"")) << r.out;
+  const auto c = flexb::testing::read_csv(csv);
+  ASSERT_EQ(c.rows.size(), 36U);
+  for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t e = 13; e < 18; ++e) {
+      const std::vector<double>& env = c.rows[18 * k + e];
+      const auto node = static_cast<std::size_t>(env[3]);
+      ASSERT_LT(node, 13U);
+      EXPECT_EQ(env[5], c.rows[18 * k + node][5]) << "mode " << k + 1 << " node " << node;
+      EXPECT_EQ(env[4], c.rows[18 * k + node][4]) << "mode " << k + 1 << " node " << node;
+    }
+  }
+  const auto both = run_flexb({"modes", kSimilarity, "--sweep-length", "3", "--shapes",
+                               csv.string()});
+  EXPECT_EQ(both.status, 2) << both.err;
+  EXPECT_TRUE(contains(both.err, "--shapes")) << both.err;
+  const auto self = run_flexb({"modes", kSimilarity, "--shapes", kSimilarity});
+  EXPECT_EQ(self.status, 2) << self.err;
+  EXPECT_TRUE(contains(self.err, "--shapes")) << self.err;
+}

@@ -31,9 +31,9 @@ constexpr double kShapeRoundOff = 1e-12;
 // `flexb run` on the nested beam of Fig. 4.20 writes both tips (Figs. 4.22, 4.23): history.csv
 // has tip_y (the extruding right tip) and left_tip_y (the retracting left tip), both starting at
 // initial.tip_deflection; the energy (4.5) over both beams is finite and positive; the run
-// completes, also with the field of Fig. 4.24. --invariants is refused with an envelope (the balances of Sec. 2.2 are stated for a
+// completes, also with the field of Fig. 4.24; --field writes the moving beam's nodes. --invariants is refused with an envelope (the balances of Sec. 2.2 are stated for a
 // beam protruding from a rigid wall), naming the key.
-// @req R-NEST-3 R-CLI-8
+// @req R-NEST-3 R-CLI-8 R-OUT-8
 TEST(FlexbNested, RunWritesBothTips) {
   const fs::path dir = test_dir("run");
   const fs::path field = kScenes / "ch4-nested-soft-field.toml";
@@ -43,7 +43,7 @@ TEST(FlexbNested, RunWritesBothTips) {
   EXPECT_TRUE(contains(slurp(dir / "field" / "summary.json"), "\"transverse-field\""));
   const fs::path scene = kScenes / "ch4-nested-stiff.toml";
   const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string(), "-q", "--set",
-                            "time.end=0.02"});
+                            "time.end=0.02", "--field"});
   ASSERT_EQ(r.status, 0) << r.err;
   const Csv h = read_csv(dir / "out" / "history.csv");
   EXPECT_EQ(h.header, (std::vector<std::string>{"t", "L", "tip_y", "energy", "dt",
@@ -59,6 +59,22 @@ TEST(FlexbNested, RunWritesBothTips) {
   }
   EXPECT_NE(h.rows.back()[h.col("left_tip_y")], h.rows.back()[h.col("tip_y")])
       << "two tips moving differently, not one column twice";
+  // field.csv: the moving beam's 13 nodes (4 left + 4 nested + 4 extruding elements) per row,
+  // from the left tip (X = -(L_B - L - L_E)) to the right tip (X = L_E + L), with the history's
+  // tips exactly (the same DOF values, the same formatter); X to the round-off of summed
+  // element lengths.
+  const Csv field_rows = read_csv(dir / "out" / "field.csv");
+  ASSERT_EQ(field_rows.rows.size(), 13 * h.rows.size());
+  for (std::size_t k = 0; k < h.rows.size(); ++k) {
+    const double L = h.rows[k][h.col("L")];
+    const std::vector<double>& left = field_rows.rows[13 * k];
+    const std::vector<double>& right = field_rows.rows[13 * k + 12];
+    EXPECT_EQ(left[field_rows.col("node")], 0.0);
+    EXPECT_EQ(left[field_rows.col("y")], h.rows[k][h.col("left_tip_y")]) << "row " << k;
+    EXPECT_EQ(right[field_rows.col("y")], h.rows[k][h.col("tip_y")]) << "row " << k;
+    EXPECT_NEAR(left[field_rows.col("X")], -(1.7 - L - 0.3), 1e-14) << "row " << k;
+    EXPECT_NEAR(right[field_rows.col("X")], 0.3 + L, 1e-14) << "row " << k;
+  }
   const auto refused = run_flexb({"run", scene.string(), "--out", (dir / "inv").string(), "-q",
                                   "--invariants"});
   EXPECT_EQ(refused.status, 2);

@@ -468,8 +468,9 @@ TEST(FlexbStability, InterruptWritesNothing) {
   }
 }
 
-// @req R-CLI-2 R-CLI-8 R-OUT-8
-// Bad arguments and scenes flexb run cannot integrate: exit 2 with a message naming the cause.
+// @req R-CLI-2 R-CLI-8 R-OUT-9
+// Bad arguments and scenes flexb run cannot integrate: exit 2 with a message naming the cause
+// (also an animation that would replace the scene).
 TEST(FlexbRun, BadInputExitsTwo) {
   const fs::path dir = test_dir("bad");
   const std::string tc1 = (kScenes / "ch4-yuh-young-tc1.toml").string();
@@ -486,11 +487,11 @@ TEST(FlexbRun, BadInputExitsTwo) {
                                (dir / "pipe").string()});
   EXPECT_EQ(pipe.status, 2);
   EXPECT_TRUE(contains(pipe.err, "pipe")) << pipe.err;
-  const auto nested_field = run_flexb({"run", (kScenes / "ch4-nested-stiff.toml").string(),
-                                       "--out", (dir / "nested").string(), "--field"});
-  EXPECT_EQ(nested_field.status, 2);
-  EXPECT_TRUE(contains(nested_field.err, "--field")) << nested_field.err;
-  EXPECT_FALSE(fs::exists(dir / "nested")) << "refused before anything is written";
+  const auto animate_scene = run_flexb({"run", tc1, "--out", (dir / "a").string(),
+                                        "--animate=" + tc1});
+  EXPECT_EQ(animate_scene.status, 2);
+  EXPECT_TRUE(contains(animate_scene.err, "--animate")) << animate_scene.err;
+  EXPECT_FALSE(fs::exists(dir / "a")) << "refused before anything is written";
   const fs::path no_time = dir / "no-time.toml";
   std::ofstream(no_time) << "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n"
                             "[axial]\nprofile = \"polynomial\"\nL0 = 1.0\n";
@@ -641,10 +642,11 @@ bool is_png(const fs::path& p) {
 }
 }  // namespace
 
-// @req R-OUT-6 R-CLI-7 R-CLI-17
-// --plot draws history.png and energy.png beside the outputs (balances.png with --invariants);
-// --plot=FILE draws one figure into FILE, a relative FILE inside --out. Each is a PNG (its
-// signature) whose title is the scene's; every file written is named on standard output.
+// @req R-OUT-6 R-OUT-9 R-CLI-7 R-CLI-17
+// --plot draws history.png, energy.png and snapshots.png beside the outputs (balances.png with
+// --invariants), writing field.csv for the snapshots; --plot=FILE draws one figure into FILE, a
+// relative FILE inside --out, and --animate=FILE a GIF there (its signature). Each PNG has the
+// PNG signature and the scene's title; every file written is named on standard output.
 TEST(FlexbRun, PlotsArePngs) {
   if (!has_matplotlib()) {
     GTEST_SKIP() << "python3-matplotlib is not installed";
@@ -655,11 +657,12 @@ TEST(FlexbRun, PlotsArePngs) {
   const auto r = run_flexb(
       {"run", scene.string(), "--out", (dir / "out").string(), "--plot", "--invariants"});
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* file : {"history.csv", "summary.json", "history.png", "energy.png",
-                           "balances.png"}) {
+  for (const char* file : {"history.csv", "field.csv", "summary.json", "history.png",
+                           "energy.png", "balances.png", "snapshots.png"}) {
     EXPECT_TRUE(contains(r.out, "wrote " + (dir / "out" / file).string() + "\n")) << r.out;
   }
-  for (const char* png : {"history.png", "energy.png", "balances.png"}) {
+  EXPECT_FALSE(fs::exists(dir / "out" / "animation.gif")) << "only with --animate";
+  for (const char* png : {"history.png", "energy.png", "balances.png", "snapshots.png"}) {
     EXPECT_TRUE(is_png(dir / "out" / png)) << png << ": " << r.err;
     EXPECT_TRUE(contains(slurp(dir / "out" / png),
                          "Yuh & Young (1991) test case 1 (constant-velocity retraction)"))
@@ -671,10 +674,15 @@ TEST(FlexbRun, PlotsArePngs) {
   ASSERT_EQ(f.status, 0) << f.err;
   EXPECT_TRUE(is_png(one)) << f.err;
   EXPECT_FALSE(fs::exists(dir / "out2" / "history.png"));
-  const auto rel = run_flexb({"run", scene.string(), "--out", "out3", "--plot=one.png"}, dir);
+  const auto rel = run_flexb({"run", scene.string(), "--out", "out3", "--plot=one.png",
+                              "--animate=movie.gif", "--set", "time.end=0.005"},
+                             dir);
   ASSERT_EQ(rel.status, 0) << rel.err;
   EXPECT_TRUE(is_png(dir / "out3" / "one.png")) << rel.err;
   EXPECT_TRUE(contains(rel.out, "wrote out3/one.png\n")) << rel.out;
+  EXPECT_EQ(slurp(dir / "out3" / "movie.gif").substr(0, 6), "GIF89a") << rel.err;
+  EXPECT_TRUE(contains(rel.out, "wrote out3/movie.gif\n")) << rel.out;
+  EXPECT_FALSE(fs::exists(dir / "out3" / "snapshots.png")) << "--plot=FILE: one figure";
 }
 
 // @req R-CLI-10

@@ -242,7 +242,8 @@ std::set<std::string> quoted_words(const std::string& doc) {
 
 // @req R-DOC-3
 // Every JSON key and CSV column that run (history.csv with --invariants, field.csv,
-// summary.json, also of a stopped run), modes (also --length, --sweep-length and its --csv), scene-check and
+// summary.json, also of a stopped run), modes (also --length, --sweep-length and its --csv,
+// --shapes), scene-check and
 // stability write is named in backquotes in
 // docs/outputs.md. The outputs come from the commands themselves on short scenes, so a key
 // added to a command without its documentation fails here.
@@ -289,6 +290,12 @@ TEST(OutputsReference, EveryKeyAndColumnIsDocumented) {
   }
   EXPECT_TRUE(columns.contains("xi_k")) << "the damped scene's sweep has damping ratios";
   documented(columns, "flexb modes --csv");
+  const fs::path shapes_csv = dir / "modes-shapes.csv";
+  ASSERT_EQ(run_flexb({"modes", damped, "--modes", "2", "--shapes", shapes_csv.string()}).status,
+            0);
+  const auto shapes = flexb::testing::read_csv(shapes_csv).header;
+  EXPECT_FALSE(shapes.empty());
+  documented({shapes.begin(), shapes.end()}, "flexb modes --shapes");
   documented(json_keys(run_flexb({"scene-check", kSceneDirectory + "example-damped-extrusion.toml",
                                   "--json", "--set", "time.step=constant", "--set",
                                   "time.dt=1e-3"}).out),

@@ -20,6 +20,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sys/wait.h>
@@ -351,4 +352,114 @@ TEST(Plot, EveryKindDrawsAPng) {
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.message.find("column 't' missing"), std::string::npos) << bad.message;
   EXPECT_FALSE(fs::exists(dir / "bad.png"));
+}
+
+namespace {
+
+/// The number of images in a GIF (its image descriptors, 0x2C, walked block by block: the
+/// header, the logical screen and its colour table, then extensions and images to the trailer);
+/// -1 when the bytes are not a well-formed GIF.
+int gif_frames(const std::string& gif) {
+  if (gif.size() < 13 || (gif.compare(0, 6, "GIF89a") != 0 && gif.compare(0, 6, "GIF87a") != 0)) {
+    return -1;
+  }
+  const auto byte = [&](const std::size_t i) { return static_cast<unsigned char>(gif[i]); };
+  const auto table = [&](const unsigned char flags) {
+    return (flags & 0x80U) != 0 ? std::size_t{3} << ((flags & 0x07U) + 1U) : std::size_t{0};
+  };
+  const auto skip_blocks = [&](std::size_t at) {  // data sub-blocks up to the terminator
+    while (at < gif.size() && byte(at) != 0) {
+      at += byte(at) + std::size_t{1};
+    }
+    return at + 1;
+  };
+  std::size_t at = 13 + table(byte(10));
+  int frames = 0;
+  while (at < gif.size()) {
+    const unsigned char kind = byte(at);
+    if (kind == 0x3B) {
+      return frames;
+    }
+    if (kind == 0x21 && at + 2 < gif.size()) {
+      at = skip_blocks(at + 2);
+    } else if (kind == 0x2C && at + 10 < gif.size()) {
+      ++frames;
+      at = skip_blocks(at + 10 + table(byte(at + 9)) + 1);  // + the LZW minimum code size
+    } else {
+      return -1;
+    }
+  }
+  return -1;
+}
+
+/// A field.csv of `frames` instants of a 4-element beam (the columns flexb run --field writes).
+void write_field(const fs::path& p, const int frames) {
+  std::ofstream f(p);
+  f << "t,node,X,y,slope\n";
+  for (int k = 0; k < frames; ++k) {
+    const double t = 0.01 * k;
+    const double amplitude = 0.01 * std::cos(30.0 * t);
+    for (int i = 0; i <= 4; ++i) {
+      const double X = 0.25 * i;
+      f << t << "," << i << "," << X << "," << amplitude * X * X << "," << 2 * amplitude * X
+        << "\n";
+    }
+  }
+}
+
+}  // namespace
+
+// @req R-OUT-9
+// snapshots and animation from a small field CSV (4 instants: the snapshots and the GIF have
+// every one): the PNG signature and title chunk, the GIF signature and 4 images (walked block by block: a GIF that stops after one frame or is truncated fails);
+// an animation target not ending in .gif is a failure naming .gif and writes nothing.
+TEST(Plot, SnapshotsAndAnimationOfTheField) {
+  const fs::path dir = kDir / "field-plots";
+  fs::create_directories(dir);
+  write_field(dir / "field.csv", 4);
+  for (const char* name : {"snapshots.png", "animation.gif"}) {
+    fs::remove(dir / name);
+  }
+  const std::vector<out::PlotJob> jobs{
+      {out::PlotKind::snapshots, dir / "field.csv", dir / "snapshots.png"},
+      {out::PlotKind::animation, dir / "field.csv", dir / "animation.gif"}};
+  out::PlotLabels labels;
+  labels.title = "A field of four instants";
+  const out::PlotResult r = out::plot(jobs, labels);
+  ASSERT_TRUE(r.ok) << r.message;
+  const std::string png = slurp(dir / "snapshots.png");
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_NE(png.find("A field of four instants"), std::string::npos);
+  EXPECT_NE(png.find("deflection y [m]"), std::string::npos) << "the axis label with its unit";
+  EXPECT_EQ(gif_frames(slurp(dir / "animation.gif")), 4);
+  EXPECT_EQ(gif_frames(png), -1) << "the walker refuses what is not a GIF";
+  const out::PlotResult bad =
+      out::plot(out::PlotKind::animation, dir / "field.csv", dir / "animation.png");
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.message.find(".gif"), std::string::npos) << bad.message;
+  EXPECT_FALSE(fs::exists(dir / "animation.png"));
+}
+
+// @req R-OUT-9
+// A Python whose matplotlib (or Pillow, which matplotlib's images need) cannot be imported — a
+// stand-in package that raises ImportError, first on PYTHONPATH — gives a failure whose message
+// names the Debian package to install, and no file.
+TEST(Plot, MissingMatplotlibIsAClearMessage) {
+  const fs::path dir = kDir / "no-matplotlib";
+  fs::create_directories(dir);
+  write_field(dir / "field.csv", 2);
+  for (const auto& [package, name] : {std::pair{"matplotlib", "python3-matplotlib"},
+                                      std::pair{"PIL", "python3-pil"}}) {
+    const fs::path fake = dir / package;
+    fs::create_directories(fake / package);
+    std::ofstream(fake / package / "__init__.py") << "raise ImportError('a stand-in')\n";
+    // The child inherits the environment: the stand-in shadows the installed package.
+    ASSERT_EQ(::setenv("PYTHONPATH", fake.c_str(), 1), 0);  // NOLINT(concurrency-mt-unsafe): one thread
+    const out::PlotResult r =
+        out::plot(out::PlotKind::snapshots, dir / "field.csv", dir / "snapshots.png");
+    ASSERT_EQ(::unsetenv("PYTHONPATH"), 0);  // NOLINT(concurrency-mt-unsafe): one thread
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find(name), std::string::npos) << package << ": " << r.message;
+    EXPECT_FALSE(fs::exists(dir / "snapshots.png"));
+  }
 }
