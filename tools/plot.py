@@ -404,7 +404,7 @@ def spread(frames, count):
 
 
 def beam_axes(ax, frames):
-    """The axes of the deflected beam: labels with units, the root's wall at X = 0."""
+    """The axes of the deflected beam: labels with units, a line at the root X = 0 (the wall)."""
     ax.axvline(0.0, color="black", linewidth=2.0)
     ax.axhline(0.0, color="grey", linewidth=0.6)
     ax.set_xlabel("distance from the root X [m]")
@@ -455,6 +455,7 @@ def animation(header, rows, gif, opts):
         label.set_text(f"Deflected beam, t = {t:.4g} s (tip X = {X[-1]:.4g} m)")
         return line, nodes, label
 
+    show(0)  # the title's text in place before the layout leaves room for it
     fig.tight_layout()
     movie = matplotlib.animation.FuncAnimation(fig, show, frames=len(frames), blit=False)
     movie.save(gif, writer=matplotlib.animation.PillowWriter(fps=10), dpi=80)

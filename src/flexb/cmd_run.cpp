@@ -208,9 +208,11 @@ integ::Options checked_options(const scene::Scene& s) {
 /// Writes the history rows of one run (the columns of history_columns) and keeps their stats.
 class HistoryRows {
 public:
-  HistoryRows(const db::Model& model, std::ostream& out, const bool invariants, const bool free_tip)
-      : model_(model),
-        ends_(db::free_ends(model)),
+  HistoryRows(const dyn::BeamSystem& system, std::ostream& out, const bool invariants,
+              const bool free_tip)
+      : system_(system),
+        model_(system.model()),
+        ends_(db::free_ends(system.model())),
         csv_(out, history_columns(invariants, ends_.left.has_value())),
         invariants_(invariants),
         free_tip_(free_tip) {
@@ -239,11 +241,13 @@ public:
     }
     if (invariants_) {
       const inv::StateView view{st.t, st.y, st.v, st.a};
-      const inv::Balance P = inv::transverse_momentum(model_, view);
-      const inv::Balance Q = inv::tangential_momentum(model_, view);
-      const inv::Balance H = inv::hamiltonian_tt(model_, view);
-      for (const double c : {P.integral, P.lhs, P.rhs, inv::root_reaction(model_, view),
-                             Q.integral, Q.lhs, Q.rhs, H.integral, H.lhs, H.rhs}) {
+      const inv::Options o = damping_at(st.t);
+      const inv::Balance P = inv::transverse_momentum(model_, view, o);
+      const inv::Balance Q = inv::tangential_momentum(model_, view, o);
+      const inv::Balance H = inv::hamiltonian_tt(model_, view, o);
+      const double reaction = inv::root_reaction(model_, view, o) + P.damping;
+      for (const double c : {P.integral, P.lhs, P.rhs, reaction, Q.integral, Q.lhs, Q.rhs,
+                             H.integral, H.lhs, H.rhs}) {
         cells_.emplace_back(c);
       }
     }
@@ -256,6 +260,20 @@ public:
   [[nodiscard]] const db::FreeEnds& ends() const noexcept { return ends_; }
 
 private:
+  /// The invariants' options at t: the Rayleigh coefficients the system fits at L(t) (their
+  /// damping terms join the balances' right-hand sides), none without damping.
+  [[nodiscard]] inv::Options damping_at(const double t) const {
+    inv::Options o;
+    if (model_.effects().physical_damping) {
+      dyn::SystemParts parts;
+      const dyn::FormedTerms f = system_.assemble_parts(model_.axial_state(t), true, parts);
+      o.alpha_c = f.alpha_c;
+      o.beta_c = f.beta_c;
+    }
+    return o;
+  }
+
+  const dyn::BeamSystem& system_;
   const db::Model& model_;
   db::FreeEnds ends_;
   out::CsvWriter csv_;
@@ -408,7 +426,7 @@ int run_run(const RunOptions& o) {
   (void)out::clear_outputs(dir, kRunFiles);
   const StopSignals signals;  // before the first file exists (tests wait for it)
   out::AtomicFile history(csv_path);
-  HistoryRows rows(model, history.stream(), o.invariants, free_tip);
+  HistoryRows rows(system, history.stream(), o.invariants, free_tip);
   std::optional<out::AtomicFile> field_file;
   std::optional<FieldRows> field;
   if (o.writes_field()) {
@@ -463,7 +481,8 @@ Registration register_run(CLI::App& app) {
         cmd.add_flag("--invariants", opts.invariants,
                      "Add the invariants of Sec. 2.2 to the history: P, dP/dt, EI Y_XXX(0), the "
                      "root reaction (4.7); Q, dQ/dt and its right-hand side (4.6); H_tt, dH_tt/dt "
-                     "and its right-hand side (2.42)");
+                     "and its right-hand side (2.42); with [damping] each right-hand side "
+                     "includes the damping force's power (docs/outputs.md)");
         cmd.add_flag("--field", opts.field,
                      "Also write DIR/field.csv: every node (root 0 to tip; with an [envelope] "
                      "the moving beam from its left end) at every history row (t, node, X, y, "

@@ -157,7 +157,53 @@ Options checked(const Options& o) {
   require_positive("inv::Options", "epsilon", o.epsilon, "s");
   require(o.quadrature_points >= 1 && o.quadrature_points <= 10, "inv::Options",
           "quadrature_points", o.quadrature_points, "an integer in [1, 10]");
+  require(std::isfinite(o.alpha_c) && o.alpha_c >= 0.0, "inv::Options", "alpha_c", o.alpha_c,
+          "a finite value >= 0 1/s");
+  require(std::isfinite(o.beta_c) && o.beta_c >= 0.0, "inv::Options", "beta_c", o.beta_c,
+          "a finite value >= 0 s");
   return o;
+}
+
+/// The damping's power on the test functions of the balances (header comment): D_P on 1, D_Q
+/// on Y_X, D_H on Y_t.
+struct DampingPower {
+  double P = 0.0;
+  double Q = 0.0;
+  double H = 0.0;
+};
+
+/// D = −Σ_e z_eᵀ (α_c m_e + β_c k_e) ẏ_e, z_e a test function's end values and end slopes on
+/// element e (exact: each test function is a cubic or less on the element).
+DampingPower damping_power(const db::Model& model, const db::AxialState& s, const la::Vector& y,
+                           const la::Vector& v, const Options& o) {
+  DampingPower d;
+  if (o.alpha_c == 0.0 && o.beta_c == 0.0) {
+    return d;
+  }
+  elem::ElementMatrices em;
+  for (int ie = 0; ie < model.n_elements(); ++ie) {
+    const db::Element& e = model.elements()[static_cast<std::size_t>(ie)];
+    const elem::ElementKinematics k = model.kinematics(ie, s);
+    elem::element_matrices(k, model.properties(ie), model.terms(ie, s.L_ddot), em);
+    const la::Vector4 ye = gather(model, e, y);
+    const la::Vector4 ve = gather(model, e, v);
+    const la::Vector4 force = (o.alpha_c * em.m + o.beta_c * em.k) * ve;
+    const double convected = k.d_dot - s.L_dot;  // Y_t = N ẏ_e + (l̇ N_l + (ḋ − L̇) N') y_e
+    const la::Vector4 one{1.0, 0.0, 1.0, 0.0};
+    la::Vector4 slope;
+    la::Vector4 rate;
+    for (const la::Index i : {la::Index{0}, la::Index{2}}) {  // the left end's DOFs, the right's
+      const elem::ShapeFunctions sf = elem::shape_functions(i == 0 ? 0.0 : k.l, k.l);
+      slope(i) = sf.N_x.dot(ye);
+      slope(i + 1) = sf.N_xx.dot(ye);
+      rate(i) = sf.N.dot(ve) + (k.l_dot * sf.N_l + convected * sf.N_x).dot(ye);
+      rate(i + 1) = sf.N_x.dot(ve) + (k.l_dot * sf.N_xl + convected * sf.N_xx).dot(ye);
+    }
+    d.P -= one.dot(force);
+    d.Q -= slope.dot(force);
+    d.H -= rate.dot(force);
+  }
+  return d;
 }
 
 /// The integrals at t and their derivative along the trajectory (central difference).
@@ -214,30 +260,37 @@ double energy(const db::Model& model, const StateView& x, const Options& options
 }
 
 Balance transverse_momentum(const db::Model& model, const StateView& x, const Options& options) {
-  const WithRate r = with_rate(model, x, checked(options), "inv::transverse_momentum");
-  return {r.at.momentum, r.rate.momentum, r.at.EI_root * r.at.Yxxx_root};  // (2.35)
+  const Options o = checked(options);
+  const WithRate r = with_rate(model, x, o, "inv::transverse_momentum");
+  const double D = damping_power(model, model.axial_state(x.t), x.y, x.v, o).P;
+  return {r.at.momentum, r.rate.momentum, r.at.EI_root * r.at.Yxxx_root + D, D};  // (2.35)
 }
 
 Balance tangential_momentum(const db::Model& model, const StateView& x, const Options& options) {
-  const WithRate r = with_rate(model, x, checked(options), "inv::tangential_momentum");
+  const Options o = checked(options);
+  const WithRate r = with_rate(model, x, o, "inv::tangential_momentum");
   // (2.46); for a root force the axial load ρA L̈ (L − X) adds ½∫ρA L̈ Y_X² dX (SRS,
   // IM:tangentialMomentum: derived as (2.47)–(2.57), not in the text).
   const double axial = model.effects().axial_load ? r.at.axial_load_source : 0.0;
+  const double D = damping_power(model, model.axial_state(x.t), x.y, x.v, o).Q;
   const double rhs = 0.5 * r.at.rho_A_tip * r.at.w_tip * r.at.w_tip -
-                     0.5 * r.at.EI_root * r.at.Yxx_root * r.at.Yxx_root + axial;
-  return {r.at.tangential, r.rate.tangential, rhs};
+                     0.5 * r.at.EI_root * r.at.Yxx_root * r.at.Yxx_root + axial + D;
+  return {r.at.tangential, r.rate.tangential, rhs, D};
 }
 
 Balance hamiltonian_tt(const db::Model& model, const StateView& x, const Options& options) {
-  const WithRate r = with_rate(model, x, checked(options), "inv::hamiltonian_tt");
-  const double L_dot = model.axial_state(x.t).L_dot;
-  const double rhs = -L_dot * 0.5 * r.at.rho_A_tip * r.at.w_tip * r.at.w_tip -
-                     r.at.hamiltonian_source;  // (2.42)
-  return {r.at.hamiltonian, r.rate.hamiltonian, rhs};
+  const Options o = checked(options);
+  const WithRate r = with_rate(model, x, o, "inv::hamiltonian_tt");
+  const db::AxialState s = model.axial_state(x.t);
+  const double D = damping_power(model, s, x.y, x.v, o).H;
+  const double rhs = -s.L_dot * 0.5 * r.at.rho_A_tip * r.at.w_tip * r.at.w_tip -
+                     r.at.hamiltonian_source + D;  // (2.42)
+  return {r.at.hamiltonian, r.rate.hamiltonian, rhs, D};
 }
 
-double root_reaction(const db::Model& model, const StateView& x) {
+double root_reaction(const db::Model& model, const StateView& x, const Options& options) {
   constexpr std::string_view where = "inv::root_reaction";
+  const Options o = checked(options);
   check(model, x.y, x.v, where);
   require(x.a.size() == model.n_dofs(), where, "a.size()", static_cast<double>(x.a.size()),
           "model.n_dofs() = " + std::to_string(model.n_dofs()));
@@ -256,7 +309,8 @@ double root_reaction(const db::Model& model, const StateView& x) {
     const la::Vector4 ye = gather(model, e, x.y);
     const la::Vector4 ve = gather(model, e, x.v);
     const la::Vector4 ae = gather(model, e, x.a);
-    r += em.m.row(row).dot(ae) + em.c_eq.row(row).dot(ve) + em.k_eq.row(row).dot(ye);
+    r += em.m.row(row).dot(ae) + em.c_eq.row(row).dot(ve) + em.k_eq.row(row).dot(ye) +
+         (o.alpha_c * em.m.row(row) + o.beta_c * em.k.row(row)).dot(ve);
   }
   return r;
 }

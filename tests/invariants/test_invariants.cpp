@@ -135,6 +135,79 @@ TEST(Invariants, MomentumRateEqualsConsistentRootReaction) {
   }
 }
 
+namespace {
+
+/// The model of beam() with Yuh–Young's damping (5.13): C_p = α_c M + β_c K refitted at L(t).
+db::Model damped_beam(const kin::AxialProfile& profile) {
+  db::ModelSpec spec = db::protruding_beam_spec(4, kRhoA, kEI);
+  spec.profile = profile;
+  spec.cause = db::Cause::root_force;
+  spec.damping.kind = db::DampingKind::yuh_young;
+  spec.effects = db::implied_effects(spec);
+  return db::Model(spec);
+}
+
+/// The invariants' options with the Rayleigh coefficients the system fits at t.
+inv::Options damping_of(const db::Model& model, const double t) {
+  const flexb::dyn::BeamSystem sys(model);
+  flexb::dyn::SystemParts parts;
+  const flexb::dyn::FormedTerms f = sys.assemble_parts(model.axial_state(t), true, parts);
+  inv::Options o;
+  o.alpha_c = f.alpha_c;
+  o.beta_c = f.beta_c;
+  return o;
+}
+
+}  // namespace
+
+// The damping terms (interfaces/invariants.md). On a stationary beam (L̇ = l̇ = ḋ = 0) the test
+// function Y_t is N Ẏ itself, so the damping's power on (2.41) is the discrete dissipation
+// −ẎᵀC_pẎ = −(α_c ẎᵀMẎ + β_c ẎᵀKẎ) of the assembled matrices, and on (2.35) it is −α_c P (k
+// annihilates a rigid translation; P = ∫ρA NẎ dX). Both to round-off (1e-12 relative: the same
+// degree-6 integrands, exactly integrated). On moving beams (retraction, extrusion with
+// acceleration) with Ÿ from the damped equations (C_p in the free rows), dP/dt equals the damped
+// root reaction plus D_P to the 1e-9 of R-INV-3's identity (same central difference); without
+// D_P it misses by more than 1e-4 of the rate. A negative α_c or β_c is refused by name.
+// @req R-INV-5
+TEST(Invariants, DampingTermsAreTheDiscreteDissipation) {
+  const db::Model still = damped_beam(kin::polynomial(0.6, 0.0, 0.0));
+  const la::Vector y = 0.01 * la::Vector::Random(still.n_dofs());
+  const la::Vector v = 0.1 * la::Vector::Random(still.n_dofs());
+  const inv::Options o = damping_of(still, 0.1);
+  ASSERT_GT(o.alpha_c, 0.0);
+  ASSERT_GT(o.beta_c, 0.0);
+  const flexb::dyn::BeamSystem sys(still);
+  flexb::dyn::SystemParts parts;
+  (void)sys.assemble_parts(still.axial_state(0.1), true, parts);
+  const double dissipation = o.alpha_c * v.dot(parts.M * v) + o.beta_c * v.dot(parts.K * v);
+  const la::Vector a = equilibrium_acceleration(still, 0.1, y, v);
+  const inv::Balance h = inv::hamiltonian_tt(still, inv::StateView{0.1, y, v, a}, o);
+  EXPECT_TRUE(flexb::testing::near(h.damping, -dissipation, flexb::testing::kRoundOff));
+  const inv::Balance p = inv::transverse_momentum(still, inv::StateView{0.1, y, v, a}, o);
+  EXPECT_TRUE(flexb::testing::near(p.damping, -o.alpha_c * p.integral, flexb::testing::kRoundOff));
+  for (const auto& profile : {kin::polynomial(0.525, -0.1145, 0.0), kin::polynomial(0.5, 1.0, 9.81)}) {
+    const db::Model model = damped_beam(profile);
+    const double t = 0.05;
+    const inv::Options od = damping_of(model, t);
+    const la::Vector am = equilibrium_acceleration(model, t, y, v);
+    const inv::StateView x{t, y, v, am};
+    const inv::Balance b = inv::transverse_momentum(model, x, od);
+    const double r = inv::root_reaction(model, x, od);
+    EXPECT_TRUE(flexb::testing::near(b.lhs, r + b.damping, 1e-9, 1e-12 * std::abs(b.integral)))
+        << b.lhs << " vs " << r + b.damping;
+    EXPECT_FALSE(flexb::testing::near(b.lhs, inv::root_reaction(model, x), 1e-4));
+  }
+  inv::Options bad;
+  bad.alpha_c = -1.0;
+  using flexb::testing::throws_with;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>(
+      [&] { (void)inv::hamiltonian_tt(still, inv::StateView{0.1, y, v, a}, bad); }, "alpha_c"));
+  bad = {};
+  bad.beta_c = NAN;
+  EXPECT_TRUE(throws_with<flexb::InvalidArgument>(
+      [&] { (void)inv::root_reaction(still, inv::StateView{0.1, y, v, a}, bad); }, "beta_c"));
+}
+
 // The derivative along the trajectory: for a state whose nodal values move with constant
 // velocity on a stationary beam, P = ∫ρA (N Ẏ) dX is constant (Ÿ = 0) and Q grows linearly.
 // Both sides of both balances are checked: the left-hand sides dP/dt, dQ/dt against these

@@ -55,9 +55,13 @@ struct Balances {
   integ::Summary summary;
 };
 
-/// Runs a case with a constant step (every output_interval a row) and collects the balances.
-Balances balances(const verify::BeamCase& c, const double dt, const double output_interval) {
+/// Runs a case with a constant step (every output_interval a row) and collects the balances;
+/// with_damping: each right-hand side with the damping's power (inv::Options α_c, β_c: the
+/// Rayleigh coefficients the system fits at L(t)).
+Balances balances(const verify::BeamCase& c, const double dt, const double output_interval,
+                  const bool with_damping = false) {
   const flexb::db::Model model = verify::make_model(c);
+  const flexb::dyn::BeamSystem system(model);
   integ::Options o = verify::thesis_options(c);
   o.control = integ::StepControl::constant;
   o.dt = dt;
@@ -67,12 +71,19 @@ Balances balances(const verify::BeamCase& c, const double dt, const double outpu
   const auto r = verify::run_case(c, o, [&](const verify::RunRow& row) {
     const auto& s = row.sample.state;
     const inv::StateView x{s.t, s.y, s.v, s.a};
-    const inv::Balance q = inv::tangential_momentum(model, x);
-    const inv::Balance p = inv::transverse_momentum(model, x);
-    const inv::Balance h = inv::hamiltonian_tt(model, x);
+    inv::Options damped;
+    if (with_damping) {
+      flexb::dyn::SystemParts parts;
+      const flexb::dyn::FormedTerms f = system.assemble_parts(model.axial_state(s.t), true, parts);
+      damped.alpha_c = f.alpha_c;
+      damped.beta_c = f.beta_c;
+    }
+    const inv::Balance q = inv::tangential_momentum(model, x, damped);
+    const inv::Balance p = inv::transverse_momentum(model, x, damped);
+    const inv::Balance h = inv::hamiltonian_tt(model, x, damped);
     b.tangential.add(q.lhs, q.rhs);
     b.transverse_shear.add(p.rhs, p.lhs);
-    b.transverse_root.add(inv::root_reaction(model, x), p.lhs);
+    b.transverse_root.add(inv::root_reaction(model, x, damped) + p.damping, p.lhs);
     b.hamiltonian.add(h.lhs, h.rhs);
     if (first) {
       b.energy_start = row.energy;
@@ -176,6 +187,29 @@ TEST(Chapter4, MomentumBalancesOfTestCaseOne) {
   // (2.41) with L̈ = 0: mesh error only (measured 0.14 %, 0.02 %).
   EXPECT_LE(b4.hamiltonian.relative(), 0.01);
   EXPECT_LE(b10.hamiltonian.relative(), 0.01);
+}
+
+// The balances with physical damping: test case 1 with Yuh–Young's damping (5.13) as the thesis
+// ran it (C_p = α_c M + β_c K refitted at each L, Eq. 4.2), 4 elements, shortened to 0.3 s with
+// Δt = 5e-4 s as the undamped test above. The statements (2.35), (2.46), (2.41) have no damping;
+// the FE equations do, so each right-hand side gains the damping force's power on the
+// balance's test function (interfaces/invariants.md). Without that term (2.41) misses by more
+// than the signal's whole range (the full run: a gap of 1.1e-3 W against dH/dt of at most
+// 7.8e-4 W, the two sides of opposite sign); with it the three balances agree as the undamped
+// ones do: (2.41) within 1 % of the range (the undamped bound, the mesh error), (4.6) within
+// 5 %, and (4.7) with the damped root reaction to 1e-8 of the range (the identity of the FE
+// equations, now with C_p in the free rows).
+// @req R-INV-2 R-INV-3 R-INV-4 R-INV-5
+TEST(Chapter4, DampedBalancesOfTestCaseOne) {
+  verify::BeamCase tc1 = verify::yuh_young_test_case(1, true, 4);
+  tc1.t_end = 0.3;
+  const Balances without = balances(tc1, 5e-4, 5e-3, false);
+  const Balances with = balances(tc1, 5e-4, 5e-3, true);
+  EXPECT_GT(without.hamiltonian.relative(), 1.0);
+  EXPECT_GT(without.transverse_root.relative(), 1e-3);
+  EXPECT_LE(with.hamiltonian.relative(), 0.01);
+  EXPECT_LE(with.tangential.relative(), 0.05);
+  EXPECT_LE(with.transverse_root.relative(), 1e-8);
 }
 
 // Sec. 4.1.3: with 10 elements the balances also hold at 10 m/s and 1 g (L = 0.5 + 10t +
