@@ -97,7 +97,8 @@ TEST(FlexbRun, WritesTheStreamedHistoryAndTheSummary) {
   const fs::path scene = scene_copy(dir, "ch4-yuh-young-tc1.toml",
                                     {{"end", "0.05"}, {"output_interval", "1.0e-3"}});
   fs::create_directories(dir / "out");
-  for (const char* earlier : {"balances.png", "energy.png", "mine.txt"}) {
+  for (const char* earlier :
+       {"balances.png", "energy.png", "snapshots.png", "animation.gif", "field.csv", "mine.txt"}) {
     std::ofstream(dir / "out" / earlier) << "from an earlier run";
   }
   const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string()});
