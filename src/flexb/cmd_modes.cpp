@@ -280,19 +280,22 @@ int run_at_length(const scene::Scene& s, const db::Model& model, const ModesOpti
       o.json || !o.shapes.empty() ? std::optional(shapes_at(model, L, *t)) : std::nullopt;
   if (!o.shapes.empty()) {
     write_shapes_csv(*shapes, *t, o.shapes);
-    print_written(o.shapes, o.json);
   }
   if (o.json) {
     out::Json j = scene_json(s, model);
     j.set("L", L).set("L_from", given ? "--length" : "L(t_start)");
     set_table(j, *t);
     j.set("shapes", shapes_json(*shapes));
-    return print_result(j.dump());
+    (void)print_result(j.dump());
+  } else {
+    std::cout << "Natural frequencies of " << s.file << " at L = " << out::format_double(L)
+              << " m (" << (given ? "--length" : "L(t_start)") << ", " << s.beam->elements
+              << " elements, stationary):\n";
+    std::cout << modal_table_text(*t, "");
   }
-  std::cout << "Natural frequencies of " << s.file << " at L = " << out::format_double(L)
-            << " m (" << (given ? "--length" : "L(t_start)") << ", " << s.beam->elements
-            << " elements, stationary):\n";
-  std::cout << modal_table_text(*t, "");
+  if (!o.shapes.empty()) {  // after the command's own text (R-CLI-17)
+    print_written(o.shapes, o.json);
+  }
   return kSuccess;
 }
 
@@ -381,8 +384,12 @@ int run_length_sweep(const scene::Scene& s, const db::Model& model, const ModesO
   warn(tables, model.n_elements());
   if (!o.csv.empty()) {
     write_sweep_csv(rows, o.csv);
-    print_written(o.csv, o.json);
   }
+  const auto written = [&] {  // after the command's own text (R-CLI-17)
+    if (!o.csv.empty()) {
+      print_written(o.csv, o.json);
+    }
+  };
   if (o.json) {
     out::Json j = scene_json(s, model);
     out::Json sweep{out::Json::Array{}};
@@ -393,9 +400,12 @@ int run_length_sweep(const scene::Scene& s, const db::Model& model, const ModesO
       sweep.push(std::move(row));
     }
     j.set("sweep", std::move(sweep));
-    return print_result(j.dump());
+    (void)print_result(j.dump());
+    written();
+    return kSuccess;
   }
   print_sweep_text(s, rows);
+  written();
   return kSuccess;
 }
 
