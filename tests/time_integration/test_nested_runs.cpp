@@ -30,13 +30,15 @@ constexpr db::Section kBeam{0.018389, 0.098288};
 constexpr double kTip = 0.024;  // m
 
 
-/// Tip deflections at the nodes, every 10 ms (constant step 1e-3 s lands on the samples).
-std::vector<std::vector<double>> run(const db::ModelSpec& spec, const std::vector<int>& nodes) {
+/// Tip deflections at the nodes, every 10 ms (constant step 1e-3 s lands on the samples), up to
+/// t_end (s; the profile's τ = 1.2 s unless a test needs less).
+std::vector<std::vector<double>> run(const db::ModelSpec& spec, const std::vector<int>& nodes,
+                                     const double t_end = 1.2) {
   const db::Model model(spec);
   const flexb::dyn::BeamSystem system{model};
   const double L0 = spec.profile->at(0.0).L;
   integ::Options o;
-  o.t_end = 1.2;
+  o.t_end = t_end;
   o.dt = 1e-3;
   o.output_interval = 0.01;
   std::vector<std::vector<double>> out(nodes.size());
@@ -155,6 +157,40 @@ TEST(NestedRuns, StiffEnvelopeKeepsTheErrorControlledStep) {
   ASSERT_EQ(stiff.status, integ::Status::completed) << stiff.message;
   ASSERT_EQ(wall.status, integ::Status::completed) << wall.message;
   EXPECT_GE(stiff.dt_min, 1e-3 * wall.dt_min);
+}
+
+// Sec. 4.3, Figs. 4.22, 4.23: "tip masses to the extruding right-hand and retracting left-hand
+// tips (one at a time)", each 10 % of its part's mass at t = 0 (right: 0.35 m, left: L_B − L0 −
+// L_E = 1.05 m). A mass on an end lowers that end's frequency: with the stiff envelope, the tip
+// carrying the mass crosses zero later than without it, and later than it would with the
+// mass on the other end (the other tip's frequency moves less: the envelope couples the parts).
+// The crossings come from the 10 ms samples, interpolated linearly (first_crossing).
+// @req R-NEST-3
+TEST(NestedRuns, TipMassOnEitherEndSlowsThatEnd) {
+  const db::NestedSpec ns = [] {
+    db::NestedSpec n;
+    n.support = db::EnvelopeSupport::simply_supported;
+    n.beam = kBeam;
+    n.envelope = {0.326, 63.5};
+    n.envelope_length = 0.3;
+    n.beam_length = 1.7;
+    return n;
+  }();
+  constexpr double kSpan = 0.4;  // s: both tips' first crossings (≤ 0.28 s) lie within it
+  const auto with_mass = [&](const bool left) {
+    db::ModelSpec s = nested(ns.envelope);
+    s.tip_mass = 0.1 * kBeam.rho_A * (left ? 1.05 : 0.35);
+    s.tip_node = left ? db::left_tip_node(ns) : -1;
+    s.effects.tip_mass = true;
+    return run(s, {12, 0}, kSpan);
+  };
+  const auto none = run(nested(ns.envelope), {12, 0}, kSpan);
+  const auto right = with_mass(false);
+  const auto left = with_mass(true);
+  EXPECT_GT(first_crossing(right[0]), first_crossing(none[0]));
+  EXPECT_GT(first_crossing(left[1]), first_crossing(none[1]));
+  EXPECT_GT(first_crossing(right[0]), first_crossing(left[0]));
+  EXPECT_GT(first_crossing(left[1]), first_crossing(right[1]));
 }
 
 // Fig. 4.24: a transverse field a_Y = −1 m/s² on both beams raises the retracting left tip's
