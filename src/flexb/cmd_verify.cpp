@@ -254,8 +254,10 @@ const char* const kSources =
     "uniform beam's frequency equations; Ch. 8, a cantilever with a tip mass); Gregory, R. W., "
     "Païdoussis, M. P., 1966, \"Unstable oscillation of tubular cantilevers conveying fluid I\", "
     "*Proc. R. Soc. Lond. A* 293, 512–527; Newmark, N. M., 1959, *J. Eng. Mech. Div. ASCE* "
-    "85(EM3), 67–94. The beam data the text lacks and the known defects of the text are in "
-    "requirements/SRS.md (Sec. 5.3.1, Sec. 9).\n";
+    "85(EM3), 67–94; Wright, A. D., Smith, C. E., Thresher, R. W., Wang, J. L. C., 1982, "
+    "\"Vibration modes of centrifugally stiffened beams\", *J. Appl. Mech.* 49, 197–202 "
+    "(Table 1, the rotating cantilever). The beam data the text lacks and the known defects of "
+    "the text are in requirements/SRS.md (Sec. 5.3.1, Sec. 9).\n";
 
 /// The checks plot's title: the build.
 out::PlotLabels checks_labels() {
@@ -342,7 +344,9 @@ int run_verify(const VerifyOptions& o) {
   // nothing is printed or written before every chapter asked for is checked.
   const StopSignals signals;
   std::vector<verify::Check> checks;
-  for (const int chapter : o.chapter == 0 ? std::vector<int>{3, 4, 5} : std::vector<int>{o.chapter}) {
+  const std::vector<int> chapters =
+      o.chapter == 0 ? std::vector<int>{3, 4, 5, 6} : std::vector<int>{o.chapter};
+  for (const int chapter : chapters) {
     throw_if_stopped("verify");
     std::vector<verify::Check> part = verify::checks_of_chapter(chapter);
     checks.insert(checks.end(), part.begin(), part.end());

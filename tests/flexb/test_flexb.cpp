@@ -164,7 +164,8 @@ TEST(FlexbCommand, VerifyWritesTheReport) {
   EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
   EXPECT_TRUE(contains(r.out, "\"summary\"")) << r.out;
   EXPECT_TRUE(contains(r.out, "\"version\": \"flexb 0.1.0")) << r.out;
-  for (const char* id : {"\"C3", "\"TableC1/", "\"T5.1/n10/U1\"", "\"T5.14/n10\""}) {
+  for (const char* id :
+       {"\"C3", "\"TableC1/", "\"T5.1/n10/U1\"", "\"T5.14/n10\"", "\"W1982/Omega5/in-plane1\""}) {
     EXPECT_TRUE(contains(r.out, id)) << "no check " << id << " in the JSON";
   }
   EXPECT_EQ(r.status == 0, contains(r.out, "\"fail\": 0")) << r.out.substr(r.out.size() - 400);

@@ -1,4 +1,10 @@
 # Verification of the spatial element assembled into a beam: the rotating cantilever against
-# published rotating-beam frequencies, and the rigid-body loads of a spinning extruding beam.
-flexb_test(NAME verify_spatial SOURCES verify_rotating_cantilever.cpp
-           USES element_matrices linear_solvers linear_algebra contracts LABELS verification)
+# published rotating-beam frequencies, and the rigid-body loads of a spinning extruding beam;
+# the rotating runs of Sec. 6.7 (their scenes' data, their App. C Table 1 rows).
+flexb_test(NAME verify_spatial SOURCES verify_rotating_cantilever.cpp verify_rotating_runs.cpp
+           USES element_matrices linear_solvers linear_algebra contracts
+           EXTERNAL tomlplusplus::tomlplusplus LABELS verification)
+# The Table 1 rows are read from the catalogue's JSON that the fixture test verify_report
+# (tests/flexb) writes with the flexb binary.
+flexb_test_properties(RotatingRuns.TableOneRowsOfTheRotatingRuns FIXTURES_REQUIRED verify_report)
+add_dependencies(verify_spatial flexb)
