@@ -307,7 +307,8 @@ double Model::load_value(const std::size_t k, const double t) const {
 
 AxialState Model::axial_state(const double t) const {
   require(has_motion(), "Model::axial_state", "t", t, "a model with an axial profile");
-  return spec_.profile->at(t);
+  const kin::AxialState s = spec_.profile->at(t);
+  return spec_.quasi_static ? AxialState{s.L, 0.0, 0.0} : AxialState{s};
 }
 
 }  // namespace flexb::db

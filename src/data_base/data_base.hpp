@@ -144,6 +144,9 @@ struct ModelSpec {
   double field_y = 0.0;
   Effects effects;
   std::optional<kin::AxialProfile> profile;  ///< L(t); empty for frozen-instant use
+  /// The quasi-static formulation of Sec. 6.7.2: L(t) from the profile, L̇ = L̈ = 0 in the
+  /// equations (the time dependence of X dropped, as Wang & Wei 1987 and Kim & Gibson 1991 do).
+  bool quasi_static = false;
   /// The frame's prescribed rotation (effect rotation); empty: the frame does not rotate.
   std::optional<RotationSpec> rotation;
 };
@@ -212,8 +215,9 @@ public:
   /// The terms element e forms at L̈ (k2 only for the axial_load effect in a region carrying
   /// axial load and L̈ ≠ 0; m̂ only for the tip_mass effect).
   [[nodiscard]] elem::ElementTerms terms(int element, double L_ddot) const;
-  /// The axial state at t (the profile's L, L̇, L̈, L⃛). Pre: the spec has a profile, and t is
-  /// in its domain (InvalidArgument otherwise, from the profile).
+  /// The axial state at t (the profile's L, L̇, L̈; with quasi_static the profile's L and
+  /// L̇ = L̈ = 0). Pre: the spec has a profile, and t is in its domain (InvalidArgument
+  /// otherwise, from the profile).
   [[nodiscard]] AxialState axial_state(double t) const;
   [[nodiscard]] bool has_motion() const noexcept { return spec_.profile.has_value(); }
   /// The value (N or N·m) of loads()[k] at t (s): constant, or linear between its points.

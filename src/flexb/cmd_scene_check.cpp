@@ -55,6 +55,7 @@ c = 1.5                 # m, the extension (negative: retraction)
 tau = 10.0              # s, the duration of the ramp
 hold = true             # L stays at L0 + c after tau (default false: the ramp goes on) Eq. (6.66)
 cause = "root-force"    # "root-force" (default) | "acceleration-field": no k2 matrix   Sec. 2.1
+# quasi_static = false # true: L from the profile, dL/dt = d2L/dt2 = 0 in the equations Sec. 6.7.2
 # profile = "polynomial" : L = L0 + v t + a t^2/2                                     Eq. (4.3)
 # v = -0.1145           # m/s (polynomial, perturbed; default 0)
 # a = 0.0               # m/s^2 (polynomial; default 0)

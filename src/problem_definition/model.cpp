@@ -65,6 +65,7 @@ db::ModelSpec model_spec(const Scene& scene) {
   spec.effects.tip_support = e.has(Effect::tip_support);
   spec.effects.physical_damping = e.has(Effect::physical_damping);
   spec.profile = make_profile(*scene.axial);
+  spec.quasi_static = scene.axial->quasi_static;
   if (e.has(Effect::rigid_body_rotation)) {  // Ch. 6: the wall frame turns about Z
     const frames::AngleProfile still = frames::constant_rate(0.0, 0.0);
     spec.rotation = db::RotationSpec{{still, still, make_angle_profile(*scene.rotation->z)},

@@ -10,29 +10,30 @@ void read_axial(TableReader& r, const toml::table& t) {
   Axial ax;
   ax.profile = r.required_choice(t, "axial", "profile", kProfiles);
   ax.cause = r.choice(t, "axial", "cause", kCauses).value_or(Cause::root_force);
+  ax.quasi_static = r.flag(t, "axial", "quasi_static").value_or(false);
   const std::string why = "for profile = \"" + std::string(kProfiles.name(ax.profile)) + "\"";
   const Range length = positive(kMaxLength, "m");
   const Range speed = symmetric(kMaxSpeed, "m/s");
   switch (ax.profile) {
     case Profile::polynomial:
-      r.only(t, "axial", {"profile", "cause", "L0", "v", "a"}, why);
+      r.only(t, "axial", {"profile", "cause", "L0", "v", "a", "quasi_static"}, why);
       ax.L0 = r.number_in(t, "axial", "L0", length, std::nullopt);
       ax.v = r.number_in(t, "axial", "v", speed, 0.0);
       ax.a = r.number_in(t, "axial", "a", symmetric(kMaxAccel, "m/s^2"), 0.0);
       break;
     case Profile::smooth_ramp:
-      r.only(t, "axial", {"profile", "cause", "L0", "c", "tau", "hold"}, why);
+      r.only(t, "axial", {"profile", "cause", "L0", "c", "tau", "hold", "quasi_static"}, why);
       ax.L0 = r.number_in(t, "axial", "L0", length, std::nullopt);
       ax.c = r.number_in(t, "axial", "c", symmetric(kMaxLength, "m"), std::nullopt);
       ax.tau = r.number_in(t, "axial", "tau", positive(kMaxTime, "s"), std::nullopt);
       ax.hold = r.flag(t, "axial", "hold").value_or(false);
       break;
     case Profile::parabolic:
-      r.only(t, "axial", {"profile", "cause", "eta"}, why);
+      r.only(t, "axial", {"profile", "cause", "eta", "quasi_static"}, why);
       ax.eta = r.number_in(t, "axial", "eta", positive(kMaxSpeed, "m/s^0.5"), std::nullopt);
       break;
     case Profile::perturbed:
-      r.only(t, "axial", {"profile", "cause", "L0", "v", "epsilon", "omega"}, why);
+      r.only(t, "axial", {"profile", "cause", "L0", "v", "epsilon", "omega", "quasi_static"}, why);
       ax.L0 = r.number_in(t, "axial", "L0", length, std::nullopt);
       ax.v = r.number_in(t, "axial", "v", speed, 0.0);
       ax.epsilon = r.number_in(t, "axial", "epsilon", {-1.0, 1.0, true, true, ""}, std::nullopt);
@@ -71,10 +72,10 @@ void resolve_start(TableReader& r) {
     r.fail_key("axial.L0", shortest(s.L), "L(t_start) > 0 m");
   }
   d.L = s.L;
-  d.L_dot = s.L_dot;
-  d.L_ddot = s.L_ddot;
+  d.L_dot = ax.quasi_static ? 0.0 : s.L_dot;  // the equations' L̇, L̈ (Sec. 6.7.2)
+  d.L_ddot = ax.quasi_static ? 0.0 : s.L_ddot;
   const Beam& b = *scene.beam;
-  d.U = s.L * s.L_dot * std::sqrt(b.rho_A / b.EI);
+  d.U = s.L * d.L_dot * std::sqrt(b.rho_A / b.EI);
   d.element_length = s.L / b.elements;
 }
 

@@ -168,6 +168,7 @@ struct Axial {
   double epsilon = 0.0;  ///< perturbation amplitude ε (perturbed), dimensionless
   double omega = 0.0;    ///< perturbation frequency ω, rad/s (perturbed)
   Cause cause = Cause::root_force;
+  bool quasi_static = false;  ///< L from the profile, L̇ = L̈ = 0 in the equations (Sec. 6.7.2)
 };
 
 // ---- [tip], [damping], [initial], [time], [stability], [pipe] ---------------------------

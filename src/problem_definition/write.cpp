@@ -159,7 +159,11 @@ void write_axial(std::ostream& o, const Axial& a) {
         << "\nomega = " << num(a.omega) << "\n";
       break;
   }
-  o << "cause = " << str(to_string(a.cause)) << "\n\n";
+  o << "cause = " << str(to_string(a.cause)) << "\n";
+  if (a.quasi_static) {
+    o << "quasi_static = true\n";
+  }
+  o << "\n";
 }
 
 void write_beam_scene(std::ostream& o, const Scene& s) {

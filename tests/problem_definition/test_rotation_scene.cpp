@@ -1,13 +1,15 @@
 // The scene key [rotation] (Ch. 6; R-ROT-1): each profile read into its fields and into the
 // model's rotation; the effect rigid-body-rotation only for a frame that turns; errors naming
 // file, line and key; the resolved TOML reading back to the same scene; a rotation of zero equal
-// to no rotation bit for bit through scene, model and system.
+// to no rotation bit for bit through scene, model and system; [axial] quasi_static (Sec. 6.7.2)
+// read, resolved and passed to the model.
 #include "problem_definition/model.hpp"
 #include "problem_definition/scene.hpp"
 
 #include "data_base/data_base.hpp"
 #include "dynamic_equations/beam_system.hpp"
 #include "flexb_test_support.hpp"
+#include "kinematic_parameters/kinematic_parameters.hpp"
 #include "yuh_young_beam.hpp"
 
 #include <filesystem>
@@ -141,4 +143,43 @@ TEST(RotationScene, ShippedSceneFilesRead) {
     }
   }
   EXPECT_GE(n, 8);
+}
+
+// @req R-ROT-4
+// [axial] quasi_static = true (Sec. 6.7.2, Fig. 6.11): read into the scene, kept by the resolved
+// TOML, passed to the model, whose axial state has the profile's L and L̇ = L̈ = 0 (exactly:
+// the switch zeroes them, it computes nothing); the derived L̇ (and so U) of the scene is 0 too.
+// Default false: the profile's state unchanged, bit for bit. A non-boolean value names the key.
+TEST(RotationScene, QuasiStaticKeepsTheLengthAndDropsItsRates) {
+  const std::string axial = std::string("title = \"quasi-static\"\n") +
+                            flexb::testing::kYuhYoungBeamToml +
+                            "[axial]\nprofile = \"smooth-ramp\"\nL0 = 1.05\nc = -0.7\ntau = 1.2\n";
+  const sc::Scene full = sc::read_scene(axial, "f.toml");
+  const sc::Scene quasi = sc::read_scene(axial + "quasi_static = true\n", "q.toml");
+  EXPECT_FALSE(full.axial->quasi_static);
+  ASSERT_TRUE(quasi.axial->quasi_static);
+  EXPECT_TRUE(sc::read_scene(sc::resolved_toml(quasi), "again.toml").axial->quasi_static);
+  EXPECT_EQ(quasi.derived.L_dot, 0.0);
+  EXPECT_EQ(quasi.derived.L_ddot, 0.0);
+  EXPECT_EQ(quasi.derived.U, 0.0);
+  const flexb::db::Model full_model(sc::model_spec(full));
+  const flexb::db::Model quasi_model(sc::model_spec(quasi));
+  for (const double t : {0.0, 0.3, 0.6, 1.1}) {
+    const flexb::db::AxialState f = full_model.axial_state(t);
+    const flexb::db::AxialState q = quasi_model.axial_state(t);
+    const flexb::kin::AxialState p = flexb::kin::smooth_ramp(1.05, -0.7, 1.2, false).at(t);
+    EXPECT_EQ(q.L, p.L) << t;
+    EXPECT_EQ(q.L_dot, 0.0) << t;
+    EXPECT_EQ(q.L_ddot, 0.0) << t;
+    EXPECT_EQ(f.L, p.L) << t;
+    EXPECT_EQ(f.L_dot, p.L_dot) << t;
+    EXPECT_EQ(f.L_ddot, p.L_ddot) << t;
+  }
+  EXPECT_NE(full_model.axial_state(0.3).L_dot, 0.0) << "the full model moves";
+  try {
+    (void)sc::read_scene(axial + "quasi_static = 1\n", "bad.toml");
+    ADD_FAILURE() << "quasi_static = 1 was accepted";
+  } catch (const sc::SceneError& e) {
+    EXPECT_EQ(e.key(), "axial.quasi_static");
+  }
 }

@@ -1,8 +1,10 @@
 # Verification of the spatial element assembled into a beam: the rotating cantilever against
 # published rotating-beam frequencies, and the rigid-body loads of a spinning extruding beam;
-# the rotating runs of Sec. 6.7 (their scenes' data, their App. C Table 1 rows).
+# the rotating runs of Sec. 6.7 (their scenes' data, their App. C Table 1 rows, the quasi-static
+# formulation of Fig. 6.11).
 flexb_test(NAME verify_spatial SOURCES verify_rotating_cantilever.cpp verify_rotating_runs.cpp
-           USES element_matrices linear_solvers linear_algebra contracts
+           USES element_matrices linear_solvers linear_algebra contracts data_base dynamic_equations
+                time_integration invariants kinematic_parameters coordinate_transformation
            EXTERNAL tomlplusplus::tomlplusplus LABELS verification)
 # The Table 1 rows are read from the catalogue's JSON that the fixture test verify_report
 # (tests/flexb) writes with the flexb binary.

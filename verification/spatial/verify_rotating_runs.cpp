@@ -6,10 +6,18 @@
 // The catalogue rows are read from the output of the CTest fixture verify_report (the whole
 // catalogue, `flexb verify --json --report`, run once per test run): the six rotating runs take
 // seconds under the sanitizers, and running them again here would double that.
+#include "coordinate_transformation/coordinate_transformation.hpp"
+#include "data_base/data_base.hpp"
+#include "dynamic_equations/beam_system.hpp"
+#include "dynamic_equations/static_shape.hpp"
 #include "flexb_test_support.hpp"
+#include "invariants/invariants.hpp"
+#include "kinematic_parameters/kinematic_parameters.hpp"
+#include "time_integration/time_integration.hpp"
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -54,6 +62,38 @@ JsonCheck find_check(const std::string& json, const std::string& id) {
     c.verdict = json.substr(v0, json.find('"', v0) - v0);
   }
   return c;
+}
+
+/// The tip of simulation 4 (Table 6.3: (6.64) with L_o = 1.05 m, c = −0.7 m, τ = 1.2 s; (6.65)
+/// with d = 1.57 rad) sampled every 1e-3 s, full or quasi-static; the scene's data (Yuh–Young's
+/// beam of SRS Sec. 5.3.1, 4 elements, root force, damping (5.13), 0.024 m, jerk rule).
+std::vector<double> simulation4_tip(const bool quasi_static) {
+  namespace db = flexb::db;
+  db::ModelSpec spec = db::protruding_beam_spec(4, 0.018389, 0.098288);
+  spec.cause = db::Cause::root_force;
+  spec.damping.kind = db::DampingKind::yuh_young;
+  spec.profile = flexb::kin::smooth_ramp(1.05, -0.7, 1.2, false);
+  spec.quasi_static = quasi_static;
+  const flexb::frames::AngleProfile still = flexb::frames::constant_rate(0.0, 0.0);
+  spec.rotation =
+      db::RotationSpec{{still, still, flexb::frames::smooth_ramp(0.0, 1.57, 1.2, false)}, 0.0};
+  spec.effects = db::implied_effects(spec);
+  const flexb::dyn::BeamSystem sys{db::Model(spec)};
+  const db::Model& model = sys.model();
+  flexb::integ::Options o;
+  o.control = flexb::integ::StepControl::jerk;
+  o.dt = 1e-6;
+  o.jerk_critical = 1e-5;
+  o.t_end = 1.2;
+  o.output_interval = 1e-3;
+  std::vector<double> tip;
+  const flexb::integ::Sink sink = [&](const flexb::integ::Sample& x) {
+    tip.push_back(flexb::inv::tip_deflection(model, x.state.y));
+  };
+  const auto y0 = flexb::dyn::tip_load_shape(model, 1.05, 0.024);
+  const auto s = flexb::integ::integrate(sys, y0, flexb::la::zeros(model.n_dofs()), o, sink);
+  EXPECT_EQ(s.status, flexb::integ::Status::completed);
+  return tip;
 }
 
 toml::table scene(const std::string& name) {
@@ -152,4 +192,37 @@ TEST(RotatingRuns, ScenesCarryTheTablesData) {
     EXPECT_EQ(t["time"]["dt"].value_or(0.0), 1.0e-6) << c.name;
     EXPECT_EQ(t["time"]["jerk_critical"].value_or(0.0), 1.0e-5) << c.name;
   }
+}
+
+// Sec. 6.7.2, Fig. 6.11: simulation 4 (retraction and rotation) with the quasi-static
+// formulation (L̇ = L̈ = 0 in the equations, L from (6.64)) against the full model. The text:
+// "the quasi-static and complete dynamic models initially yield identical results. However, as
+// time progresses, the amplitude of the oscillations predicted by the complete dynamic model are
+// larger". Initially: over the first 0.1 s (L̇ ≤ 0.08 m/s there, against its 1.17 m/s peak) the
+// tips differ by less than 1 % of the initial 0.024 m (measured 0.24 %: the terms the quasi-static
+// model drops grow with L̇, which starts at 0; 1 % leaves 4x room). Later: the
+// largest |tip| over the last 20 % of the run (the "final stages" of Sec. 4.4) is smaller for the
+// quasi-static model. The figure is missing from the text, so only these two statements are
+// compared (measured late amplitudes 0.060 m quasi-static, 0.109 m full). The runs: the jerk
+// rule of App. C, rows every 1e-3 s.
+// @req R-ROT-4
+TEST(RotatingRuns, QuasiStaticAgreesEarlyAndHasTheSmallerLateAmplitude) {
+  const std::vector<double> full = simulation4_tip(false);
+  const std::vector<double> quasi = simulation4_tip(true);
+  ASSERT_EQ(full.size(), quasi.size());
+  ASSERT_GT(full.size(), 1000U);
+  double early = 0.0;
+  for (std::size_t k = 0; k <= 100; ++k) {
+    early = std::max(early, std::abs(full[k] - quasi[k]));
+  }
+  EXPECT_LT(early, 0.01 * 0.024) << "max early |tip difference| " << early << " m";
+  const auto late = [](const std::vector<double>& tip) {
+    double a = 0.0;
+    for (std::size_t k = tip.size() * 4 / 5; k < tip.size(); ++k) {
+      a = std::max(a, std::abs(tip[k]));
+    }
+    return a;
+  };
+  EXPECT_LT(late(quasi), late(full)) << "late amplitude quasi-static " << late(quasi)
+                                     << " m, full " << late(full) << " m";
 }
