@@ -139,6 +139,10 @@ TEST(RotatingRuns, TableOneRowsOfTheRotatingRuns) {
     EXPECT_EQ(static_cast<bool>(flexb::testing::near(dt_min.computed, row.dt_min, 0.02)),
               !row.dt_min_known) << id;
   }
+  // Sec. 6.7.2, simulation 8: "the ratio y_tip/L(t) reaching 0.6" (one digit: ±0.1).
+  const JsonCheck ratio = find_check(json, "S6.7.2/SIM8/tip-ratio");
+  EXPECT_EQ(ratio.verdict, "pass");
+  EXPECT_NEAR(ratio.computed, 0.6, 0.1);
 }
 
 // The shipped scenes of Sec. 6.7.1–6.7.2 carry the tables' data, so that `flexb run` on them is
