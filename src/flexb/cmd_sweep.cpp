@@ -207,6 +207,7 @@ sweep::PointResult modes_point(const scene::Scene& s, const int count) {
 struct Analysis {
   std::vector<std::string> columns;
   std::vector<std::string> quantities;  ///< the columns the map draws
+  std::vector<std::string> units;       ///< their units (SI; "–" for a dimensionless one)
   sweep::Evaluate evaluate;
 };
 
@@ -214,16 +215,17 @@ Analysis analysis_of(const SweepOptions& o) {
   if (o.what == "stability") {
     const int events = o.events;
     const int modes = o.modes;
-    return {stability_columns(events), {"first_unstable_U", "U_1", "U_2"},
+    return {stability_columns(events), {"first_unstable_U", "U_1", "U_2"}, {"–", "–", "–"},
             [events, modes](const scene::Scene& s) { return stability_point(s, events, modes); }};
   }
   if (o.what == "run") {
     auto reference = std::make_shared<Unperturbed>();
-    return {run_columns(), {"late_amplitude", "late_ratio", "max_abs_tip"},
+    return {run_columns(), {"late_amplitude", "late_ratio", "max_abs_tip"}, {"m", "–", "m"},
             [reference](const scene::Scene& s) { return run_point(s, *reference); }};
   }
   const int count = o.frequencies;
   return {modes_columns(count), modes_columns(std::min(count, 3)),
+          std::vector<std::string>(static_cast<std::size_t>(std::min(count, 3)), "rad/s"),
           [count](const scene::Scene& s) { return modes_point(s, count); }};
 }
 
@@ -262,7 +264,7 @@ int run_sweep(const SweepOptions& o) {
   if (o.analysis.plot()) {
     const std::filesystem::path png = o.analysis.plot_target(o.out, "sweep.png");
     const sweep::MapResult m =
-        sweep::plot_map(grid, t.csv, a.quantities, png, plot_title(o.scene.read()));
+        sweep::plot_map(grid, t.csv, a.quantities, png, plot_title(o.scene.read()), a.units);
     if (m.ok) {
       print_written(png);
     } else {

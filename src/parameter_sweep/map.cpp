@@ -3,6 +3,7 @@
 #include "output/output.hpp"
 #include "parameter_sweep/engine.hpp"
 #include "parameter_sweep/parameter_sweep.hpp"
+#include "problem_definition/scene.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -10,9 +11,22 @@
 
 namespace flexb::sweep {
 
+namespace {
+
+/// The unit of a swept key: of its first part ("a+b" ties keys of one unit), without an index
+/// ("damping.modal_ratios[0]"); "–" when dimensionless.
+std::string key_unit(const std::string& key) {
+  std::string k = key.substr(0, key.find('+'));
+  k = k.substr(0, k.find('['));
+  const std::string_view unit = scene::unit_of(k);
+  return unit == "—" ? "–" : std::string(unit);
+}
+
+}  // namespace
+
 MapResult plot_map(const Grid& grid, const std::filesystem::path& csv,
                    const std::vector<std::string>& quantities, const std::filesystem::path& png,
-                   const std::string& title) {
+                   const std::string& title, const std::vector<std::string>& units) {
   const std::size_t n_axes = grid.axes().size();
   std::vector<std::size_t> picked;  // the axes of more than one value, then the quantities
   for (std::size_t j = 0; j < n_axes; ++j) {
@@ -53,8 +67,15 @@ MapResult plot_map(const Grid& grid, const std::filesystem::path& csv,
   std::filesystem::path data = png;
   data.replace_extension(".map-data.csv");
   std::string text;
-  for (const std::size_t j : picked) {
-    text += (text.empty() ? "" : ",") + header[j];
+  for (std::size_t i = 0; i < picked.size(); ++i) {
+    const std::string& name = header[picked[i]];
+    std::string label = name;
+    if (i < n_keys) {
+      label += " (" + key_unit(name) + ")";
+    } else if (i - n_keys < units.size() && !units[i - n_keys].empty()) {
+      label += " (" + units[i - n_keys] + ")";
+    }
+    text += (text.empty() ? "" : ",") + label;
   }
   text += "\n";
   for (const auto& [p, row] : rows) {

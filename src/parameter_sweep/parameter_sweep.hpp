@@ -132,8 +132,9 @@ struct Totals {
 
 /// The map of one or two swept keys: curves of the numeric columns against the key (one key),
 /// a heat map of each (two keys), drawn from DIR/sweep.csv into png with tools/plot.py, title
-/// (the scene's) above it. Returns false with a message when the plot could not be drawn (never
-/// throws for that).
+/// (the scene's) above it; each axis is labelled with its unit: a key's from scene::unit_of, a
+/// quantity's from units (parallel to quantities; none when empty). Returns false with a message
+/// when the plot could not be drawn (never throws for that).
 struct MapResult {
   bool ok = false;
   std::string message;
@@ -141,6 +142,7 @@ struct MapResult {
 [[nodiscard]] MapResult plot_map(const Grid& grid, const std::filesystem::path& csv,
                                  const std::vector<std::string>& quantities,
                                  const std::filesystem::path& png,
-                                 const std::string& title = {});
+                                 const std::string& title = {},
+                                 const std::vector<std::string>& units = {});
 
 }  // namespace flexb::sweep

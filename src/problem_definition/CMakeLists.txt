@@ -1,6 +1,6 @@
 flexb_module(NAME problem_definition
              SOURCES scene.cpp reader.cpp read_beam.cpp read_axial.cpp read_time.cpp read_stability.cpp
-                     read_tip.cpp read_envelope.cpp read_rotation.cpp read_load.cpp overrides.cpp resolve.cpp
+                     read_tip.cpp read_envelope.cpp read_rotation.cpp read_load.cpp overrides.cpp resolve.cpp units.cpp
                      write.cpp model.cpp check_model.cpp
              USES data_base dynamic_equations rayleigh_damping linear_algebra coordinate_transformation material_properties geometric_properties payload_properties kinematic_parameters
                   contracts

@@ -356,6 +356,11 @@ struct Override {
 /// when there is no '=' or the key is empty or has an empty part.
 [[nodiscard]] Override parse_override(std::string_view text);
 
+/// The SI unit of a scene key "table.key" ("beam.EI" → "N m²", "rotation.z.omega" → "rad/s"),
+/// as the scene reference docs/scenes.md states it; "—" for a dimensionless or non-numeric key
+/// (and for a string that is no key). Used to label plots of swept keys.
+[[nodiscard]] std::string_view unit_of(std::string_view key);
+
 /// The name an override's errors give as their source: "--set <key>=<value>".
 [[nodiscard]] std::string override_source(const Override& o);
 

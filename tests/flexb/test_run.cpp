@@ -403,15 +403,16 @@ pid_t spawn_flexb(const std::vector<std::string>& args, const fs::path& dir) {
 }
 
 /// Runs test case 1 with a constant step of 1e-7 s and a row every step (1.4e7 steps, so
-/// time.max_steps is raised past the default 1e7: long in
+/// time.max_steps is raised past the default 1e7, and time.max_rows = 0 keeps every row: long in
 /// every build), waits until its hidden temporary history has rows on disk (written while the run
-/// goes on: streamed), sends sig and returns the exit status.
+/// goes on: streamed), sends sig and returns the exit status. (With the default max_rows the rows
+/// come every 1,400 steps and the wait for the first buffer on disk took 27 s under ASan.)
 int interrupt_run(const fs::path& dir, const int sig, std::uintmax_t& streamed_bytes) {
   const fs::path out = dir / "out";
   const fs::path scene =
       scene_copy(dir, "ch4-yuh-young-tc1.toml",
                  {{"step", "\"constant\""}, {"dt", "1.0e-7"}, {"output_interval", "0.0"},
-                  {"max_steps", "20000000"}});
+                  {"max_steps", "20000000"}, {"max_rows", "0"}});
   const pid_t pid = spawn_flexb({"run", scene.string(), "--out", out.string()}, dir);
   if (pid < 0) {
     return -2;
@@ -780,7 +781,7 @@ std::string run_on_terminal(const fs::path& dir, const std::vector<std::string>&
   const fs::path scene =
       scene_copy(dir, "ch4-yuh-young-tc1.toml",
                  {{"step", "\"constant\""}, {"dt", "1.0e-7"}, {"output_interval", "1.0e-5"},
-                  {"max_steps", "20000000"}});
+                  {"max_steps", "20000000"}, {"max_rows", "0"}});
   std::vector<std::string> argv{FLEXB_EXE, "run", scene.string(), "--out", (dir / "out").string()};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const pid_t pid = flexb::testing::start_process(std::move(argv), "/dev/null", slave);

@@ -23,6 +23,7 @@
 namespace fs = std::filesystem;
 using flexb::testing::contains;
 using flexb::testing::kScenes;
+using flexb::testing::png_text;
 using flexb::testing::run_flexb;
 
 namespace {
@@ -253,33 +254,6 @@ TEST(FlexbStability, TextTable) {
       << r.out;
   EXPECT_TRUE(contains(r.out, "U1 ")) << r.out;
   EXPECT_TRUE(contains(r.out, "static (Euler) values, K_eq singular: 4.0")) << r.out;
-}
-
-/// The text of the PNG text chunk "keyword" as matplotlib writes it (tEXt when the text is
-/// Latin-1, else iTXt uncompressed), or "(absent)".
-std::string png_text(const fs::path& png, const std::string& keyword) {
-  std::ifstream in(png, std::ios::binary);
-  std::stringstream all;
-  all << in.rdbuf();
-  const std::string data = all.str();
-  for (const auto& [type, header] : {std::pair<std::string, std::size_t>{"tEXt", 1},
-                                     std::pair<std::string, std::size_t>{"iTXt", 5}}) {
-    // length (4 bytes, big-endian), type, keyword, NUL (iTXt: flag, method, two NULs), text.
-    const std::size_t at = data.find(type + keyword + std::string(1, '\0'));
-    if (at == std::string::npos || at < 4) {
-      continue;
-    }
-    std::size_t length = 0;
-    for (std::size_t i = at - 4; i < at; ++i) {
-      length = (length << 8U) | static_cast<unsigned char>(data[i]);
-    }
-    const std::size_t text = at + 4 + keyword.size() + header;
-    const std::size_t end = at + 4 + length;
-    if (end >= text && end <= data.size()) {
-      return data.substr(text, end - text);
-    }
-  }
-  return "(absent)";
 }
 
 // @req R-STAB-20 R-CLI-17

@@ -71,8 +71,8 @@ TEST(FlexbSweep, StabilityThreadsMpiSerial) {
 
 // @req R-SWEEP-3 R-SWEEP-6 R-CLI-17
 // --what run on the suppression scene of Sec. 4.4, shortened (time.end by a one-value axis):
-// the ratio to the unperturbed run is exactly 1 at ε = 0; a heat map over ε and a logarithmic ω;
-// curves for one key with a one-value axis beside it.
+// the ratio to the unperturbed run is exactly 1 at ε = 0; a heat map over ε and a logarithmic ω,
+// its axes labelled with their units; curves for one key with a one-value axis beside it.
 TEST(FlexbSweep, RunLateRatioAndMap) {
   const fs::path dir = fresh("run");
   const FlexbRun r = run_flexb({"sweep", (kScenes / "ch4-suppression-tc1.toml").string(), "--over",
@@ -97,6 +97,13 @@ TEST(FlexbSweep, RunLateRatioAndMap) {
   EXPECT_NE(slurp(dir / "map.png").find("Vibration suppression, test case 1 (Sec. 4.4)"),
             std::string::npos);
   EXPECT_NE(r.out.find("wrote " + (dir / "map.png").string() + "\n"), std::string::npos) << r.out;
+  // Every axis carries its unit (the swept keys' from the scene reference, the quantities' from
+  // the analysis), read back from the PNG's text chunk of axis labels.
+  const std::string axes = png_text(dir / "map.png", "flexb-axes");
+  for (const char* label : {"axial.epsilon (–)", "axial.omega (rad/s)", "late_amplitude (m)",
+                            "late_ratio (–)"}) {
+    EXPECT_TRUE(contains(axes, label)) << label << " in " << axes;
+  }
   const fs::path two = fresh("run-map");
   const FlexbRun m = run_flexb({"sweep", (kScenes / "example-retraction.toml").string(), "--over",
                                 "time.end=0.02:0.02:1", "--over", "initial.tip_deflection=0.01:0.02:2",

@@ -7,6 +7,7 @@
 // document's text; it is shown to fail on the real document with one row removed, with one
 // section removed, and with a row for a key the reader does not know.
 #include "problem_definition/reader.hpp"
+#include "problem_definition/scene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,30 @@ std::map<std::string, std::set<std::string>> documented_keys(const std::string& 
       out[*table].insert(first.substr(at + 1, end - at - 1));
       at = first.find('`', end + 1);
     }
+  }
+  return out;
+}
+
+/// The unit each row of a document states: "table.key" → the second cell, trimmed.
+std::map<std::string, std::string> documented_units(const std::string& doc) {
+  std::map<std::string, std::string> out;
+  std::optional<std::string> table;
+  std::istringstream lines(doc);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("## ")) {
+      table = table_of_heading(line.substr(3));
+      continue;
+    }
+    if (!table || !line.starts_with("| `")) {
+      continue;
+    }
+    const std::size_t bar1 = line.find('|', 1);
+    const std::size_t bar2 = line.find('|', bar1 + 1);
+    const std::string key = line.substr(3, line.find('`', 3) - 3);
+    std::string unit = line.substr(bar1 + 1, bar2 - bar1 - 1);
+    unit = unit.substr(unit.find_first_not_of(' '));
+    unit = unit.substr(0, unit.find_last_not_of(' ') + 1);
+    out[sd::join(*table, key)] = unit;
   }
   return out;
 }
@@ -185,4 +210,20 @@ TEST(SceneReference, TheCheckNamesTheMissingKeyAndWhereToAddIt) {
       disagreements(doc + "\n## [tip]\n| `spring` | N/m | 0 | | | |\n");
   ASSERT_EQ(extra.size(), 1U) << joined(extra);
   EXPECT_NE(extra[0].find("documents `tip.spring`"), std::string::npos) << extra[0];
+}
+
+// @req R-DOC-1 R-SWEEP-6
+// The unit the program labels a key's axis with (scene::unit_of, used by the sweep's maps) is
+// the unit docs/scenes.md states for that key, for every documented key (a rotation axis's keys
+// for all three axes). The comparison is exact (both are text); a key documented without a unit
+// is "—" in both.
+TEST(SceneReference, EveryKeysUnitIsTheDocumentedOne) {
+  const std::map<std::string, std::string> units = documented_units(read_text(kReference));
+  ASSERT_GT(units.size(), 100U) << "the rows of docs/scenes.md were not found";
+  for (const auto& [key, unit] : units) {
+    EXPECT_EQ(std::string(flexb::scene::unit_of(key)), unit) << key;
+  }
+  EXPECT_EQ(flexb::scene::unit_of("rotation.z.omega"), "rad/s");
+  EXPECT_EQ(flexb::scene::unit_of("envelope.EI"), "N m²");
+  EXPECT_EQ(flexb::scene::unit_of("no.such_key"), "—");
 }
