@@ -258,8 +258,41 @@ SymmetricEigenvalues banded_generalized_eigenvalues(const Matrix& k, const Matri
   return r;
 }
 
+namespace {
+
+// Eigenvalues only: LAPACK's dhseqr with job "E" (Anderson et al. 1999), through dgeev without
+// vectors (balancing dgebal, Hessenberg reduction dgehrd, then the Francis double-shift QR on
+// the active window only). Eigen's RealSchur forms the whole quasi-triangular T even when no
+// vectors are wanted, about twice the work; and LAPACK is compiled optimised whatever flexb's
+// build (the stability sweeps' eigenvalues under the sanitizers of the test build).
+GeneralEigenResult lapack_eigenvalues(const Matrix& a) {
+  GeneralEigenResult result;
+  Matrix work = a;
+  const lapack_int n = static_cast<lapack_int>(a.rows());
+  Vector wr(a.rows());
+  Vector wi(a.rows());
+  double no_vectors = 0.0;
+  const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', n, work.data(), n, wr.data(),
+                                        wi.data(), &no_vectors, 1, &no_vectors, 1);
+  if (info != 0) {
+    result.status = info > 0 ? Status::no_convergence : Status::numerical_issue;
+    return result;
+  }
+  result.status = Status::success;
+  result.eigenvalues.resize(a.rows());
+  for (Index i = 0; i < a.rows(); ++i) {
+    result.eigenvalues(i) = Complex(wr(i), wi(i));
+  }
+  return result;
+}
+
+}  // namespace
+
 GeneralEigenResult general_eigen(const Matrix& a, const bool compute_eigenvectors) {
   require_square_finite(a, "general_eigen");
+  if (!compute_eigenvectors) {
+    return lapack_eigenvalues(a);
+  }
   GeneralEigenResult result;
   const Eigen::EigenSolver<Matrix> solver(a, compute_eigenvectors);
   if (solver.info() != Eigen::Success) {
@@ -286,10 +319,12 @@ void balance(Matrix& a) {
     for (Index i = 0; i < n; ++i) {
       double c = 0.0;  // off-diagonal column and row norms (1-norms)
       double r = 0.0;
+      const double* const column = a.data() + i * n;  // column-major storage (Eigen's default)
+      const double* const row = a.data() + i;
       for (Index j = 0; j < n; ++j) {
         if (j != i) {
-          c += std::abs(a(j, i));
-          r += std::abs(a(i, j));
+          c += std::abs(column[j]);
+          r += std::abs(row[j * n]);
         }
       }
       if (c == 0.0 || r == 0.0) {

@@ -281,11 +281,12 @@ la::ComplexVector initial_labels(const la::ComplexVector& raw, std::vector<int>&
   return out;
 }
 
-/// Greedy matching of predicted values to new raw eigenvalues. Returns the new values in label
-/// order and whether every match was unambiguous.
-bool match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
-           const double ambiguity, const double abs_tol, const la::Index n_checked,
-           la::ComplexVector& out) {
+/// Greedy matching by ascending distance (below): raw index assigned to each predicted value.
+/// The pairs are sorted only up to a bound on the distance, raised (×4) until every predicted
+/// value is assigned: greedy matching takes the sorted pairs in order, so the pairs below the
+/// bound are taken exactly as in the sort of all n² pairs. bound ≥ 0: the start.
+std::vector<la::Index> greedy_assignment(const la::ComplexVector& predicted,
+                                         const la::ComplexVector& raw, double bound) {
   const la::Index n2 = raw.size();
   struct Pair {
     double d;
@@ -294,33 +295,90 @@ bool match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
   };
   std::vector<Pair> pairs;
   pairs.reserve(static_cast<std::size_t>(n2 * n2));
-  for (la::Index p = 0; p < n2; ++p) {
-    for (la::Index r = 0; r < n2; ++r) {
-      pairs.push_back({std::abs(predicted(p) - raw(r)), p, r});
-    }
-  }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
-  std::vector<la::Index> of_p(static_cast<std::size_t>(n2), -1);
-  std::vector<bool> taken(static_cast<std::size_t>(n2), false);
-  la::Index assigned = 0;
-  for (const Pair& q : pairs) {
-    if (of_p[static_cast<std::size_t>(q.p)] < 0 && !taken[static_cast<std::size_t>(q.r)]) {
-      of_p[static_cast<std::size_t>(q.p)] = q.r;
-      taken[static_cast<std::size_t>(q.r)] = true;
-      if (++assigned == n2) {
-        break;
+  for (;;) {
+    pairs.clear();
+    double next = std::numeric_limits<double>::infinity();  // the nearest distance left out
+    for (la::Index p = 0; p < n2; ++p) {
+      for (la::Index r = 0; r < n2; ++r) {
+        const double d = std::abs(predicted(p) - raw(r));
+        if (d <= bound) {
+          pairs.push_back({d, p, r});
+        } else {
+          next = std::min(next, d);
+        }
       }
     }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
+    std::vector<la::Index> of_p(static_cast<std::size_t>(n2), -1);
+    std::vector<bool> taken(static_cast<std::size_t>(n2), false);
+    la::Index assigned = 0;
+    for (const Pair& q : pairs) {
+      if (of_p[static_cast<std::size_t>(q.p)] < 0 && !taken[static_cast<std::size_t>(q.r)]) {
+        of_p[static_cast<std::size_t>(q.p)] = q.r;
+        taken[static_cast<std::size_t>(q.r)] = true;
+        if (++assigned == n2) {
+          break;
+        }
+      }
+    }
+    if (assigned == n2 || !std::isfinite(next)) {  // all assigned, or every pair was in
+      return of_p;
+    }
+    bound = std::max(4.0 * bound, next);
   }
+}
+
+/// Matching of predicted values to new raw eigenvalues: greedy by ascending distance (the
+/// closest pair first, then the closest of the rest, …). Returns the new values in label order
+/// and whether every match was unambiguous. When every predicted value has its own nearest raw
+/// value (the usual case along a sweep), that is what the greedy matching assigns — a pair
+/// (p, r) with r nearest to p comes before every other pair of p, and no other p′ can take r
+/// first, since p′'s own nearest pair comes before (p′, r) — so the O(n² log n) sort runs only
+/// where two predicted values share a nearest one.
+bool match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
+           const double ambiguity, const double abs_tol, const la::Index n_checked,
+           la::ComplexVector& out) {
+  const la::Index n2 = raw.size();
+  const auto none = static_cast<la::Index>(-1);
+  std::vector<la::Index> best(static_cast<std::size_t>(n2), none);
+  std::vector<double> d_best(static_cast<std::size_t>(n2), std::numeric_limits<double>::infinity());
+  std::vector<double> d_next(static_cast<std::size_t>(n2), std::numeric_limits<double>::infinity());
+  std::vector<bool> taken(static_cast<std::size_t>(n2), false);
+  bool distinct = true;
+  for (la::Index p = 0; p < n2; ++p) {  // squared distances here (no hypot), roots below
+    const auto i = static_cast<std::size_t>(p);
+    for (la::Index r = 0; r < n2; ++r) {
+      const double d = std::norm(predicted(p) - raw(r));
+      if (d < d_best[i]) {
+        d_next[i] = d_best[i];
+        d_best[i] = d;
+        best[i] = r;
+      } else if (d < d_next[i]) {
+        d_next[i] = d;
+      }
+    }
+    if (best[i] == none || taken[static_cast<std::size_t>(best[i])]) {
+      distinct = false;
+    } else {
+      taken[static_cast<std::size_t>(best[i])] = true;
+    }
+    d_best[i] = std::sqrt(d_best[i]);
+    d_next[i] = std::sqrt(d_next[i]);
+  }
+  double bound = 0.0;
+  for (const double d : d_next) {
+    bound = std::isfinite(d) ? std::max(bound, d) : bound;
+  }
+  const std::vector<la::Index> of_p = distinct ? best : greedy_assignment(predicted, raw, bound);
   bool clear = true;
   out.resize(n2);
   for (la::Index p = 0; p < n2; ++p) {
-    const la::Index r = of_p[static_cast<std::size_t>(p)];
+    const auto i = static_cast<std::size_t>(p);
+    const la::Index r = of_p[i];
     out(p) = raw(r);
-    const double d1 = std::abs(predicted(p) - raw(r));
-    const la::Index other = nearest(raw, predicted(p), r);
-    const double d2 = other >= 0 ? std::abs(predicted(p) - raw(other))
-                                 : std::numeric_limits<double>::infinity();
+    // The distance to the match and to the nearest other raw value.
+    const double d1 = r == best[i] ? d_best[i] : std::abs(predicted(p) - raw(r));
+    const double d2 = r == best[i] ? d_next[i] : d_best[i];
     if (p < n_checked && d1 > abs_tol && d1 > ambiguity * d2) {
       clear = false;
     }
@@ -328,12 +386,42 @@ bool match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
   return clear;
 }
 
-/// Conjugate partner of each label at one point (−1 for a real eigenvalue).
+/// Conjugate partner of each label at one point (−1 for a real eigenvalue): for each label in
+/// turn, the nearest unpaired eigenvalue on the other side of the real axis to its conjugate.
+/// A real eigen-solver returns complex pairs as exact conjugates, so the nearest one is
+/// usually at distance 0 and found by a binary search in the values sorted by (Re, Im); the
+/// full scan is left for the rest (interpolated or perturbed values).
 std::vector<int> conjugate_partners(const la::ComplexVector& lam) {
   const la::Index n2 = lam.size();
   std::vector<int> partner(static_cast<std::size_t>(n2), -1);
+  const auto before = [&](const la::Complex a, const la::Complex b) {
+    return a.real() < b.real() || (a.real() == b.real() && a.imag() < b.imag());
+  };
+  std::vector<la::Index> sorted(static_cast<std::size_t>(n2));
+  std::iota(sorted.begin(), sorted.end(), 0);
+  std::sort(sorted.begin(), sorted.end(),
+            [&](const la::Index a, const la::Index b) { return before(lam(a), lam(b)); });
+  const auto pair_up = [&](const la::Index j, const la::Index k) {
+    partner[static_cast<std::size_t>(j)] = static_cast<int>(k);
+    partner[static_cast<std::size_t>(k)] = static_cast<int>(j);
+  };
   for (la::Index j = 0; j < n2; ++j) {
     if (lam(j).imag() == 0.0 || partner[static_cast<std::size_t>(j)] >= 0) {
+      continue;
+    }
+    const la::Complex target = std::conj(lam(j));
+    la::Index exact = n2;  // the lowest unpaired index equal to the conjugate
+    for (auto it = std::lower_bound(sorted.begin(), sorted.end(), target,
+                                    [&](const la::Index a, const la::Complex t) {
+                                      return before(lam(a), t);
+                                    });
+         it != sorted.end() && lam(*it) == target; ++it) {
+      if (partner[static_cast<std::size_t>(*it)] < 0) {
+        exact = std::min(exact, *it);
+      }
+    }
+    if (exact < n2) {
+      pair_up(j, exact);
       continue;
     }
     la::Index best = -1;
@@ -343,15 +431,14 @@ std::vector<int> conjugate_partners(const la::ComplexVector& lam) {
           (lam(k).imag() > 0.0) == (lam(j).imag() > 0.0)) {
         continue;
       }
-      const double dist = std::abs(lam(k) - std::conj(lam(j)));
+      const double dist = std::abs(lam(k) - target);
       if (dist < best_d) {
         best_d = dist;
         best = k;
       }
     }
     if (best >= 0) {
-      partner[static_cast<std::size_t>(j)] = static_cast<int>(best);
-      partner[static_cast<std::size_t>(best)] = static_cast<int>(j);
+      pair_up(j, best);
     }
   }
   return partner;
