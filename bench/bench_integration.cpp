@@ -46,7 +46,8 @@ void constant_steps(benchmark::State& state, const integ::Method method) {
 }
 
 // One Newmark step of the 4-element beam: forming M, C_eq, K_eq at t + Δt, the effective
-// matrix, its LU factorisation, the solve, the update. Target ≤ 2 µs.
+// matrix, its LU factorisation, the solve, the update. Target ≤ 2 µs (NFR-INT-1), ≤ 0.3 µs
+// (NFR-INT-5).
 void BM_NewmarkStep4(benchmark::State& state) { constant_steps(state, integ::Method::newmark); }
 
 // One generalised-α step (ρ∞ = 0.8, the default) of the same beam: the same work as Newmark
@@ -128,11 +129,11 @@ void BM_ErrorVsJerkStepRatio(benchmark::State& state) {
 
 }  // namespace
 
-// @req NFR-INT-1
+// @req NFR-INT-1 NFR-INT-5
 BENCHMARK(BM_NewmarkStep4);
 // @req NFR-INT-1
 BENCHMARK(BM_GeneralizedAlphaStep4);
-// @req NFR-INT-1
+// @req NFR-INT-1 NFR-INT-5
 BENCHMARK(BM_NewmarkStep4Damped);
 // @req NFR-INT-4
 BENCHMARK(BM_NewmarkStepElements)->Arg(16)->Arg(64)->Arg(256);

@@ -197,17 +197,36 @@ FormedTerms damping_coefficients(const db::Model& model, const double L,
 /// Adds the rotation terms of one element (k_eq gains k5 − k3, F gains r_eq; Ch. 6 about Z).
 void add_rotation(const db::Model& model, const int e, const db::AxialState& s,
                   const db::RotationState& r, const elem::ElementTerms& terms,
-                  const elem::ElementMatrices& em, const std::array<la::Index, 4>& dofs,
+                  const la::Matrix4& m, const std::array<la::Index, 4>& dofs,
                   SystemMatrices& sys) {
   elem::PlanarRotationTerms rt;
   elem::planar_rotation_terms(model.kinematics(e, s), model.properties(e), terms,
-                              model.planar_rotation(e, s, r), em.m, rt);
+                              model.planar_rotation(e, s, r), m, rt);
   const la::Matrix4 k_rot = rt.k5 - rt.k3;
   la::scatter_add(sys.K, k_rot, dofs);
   for (std::size_t j = 0; j < 4; ++j) {
     if (dofs[j] >= 0) {
       sys.F(dofs[j]) += rt.r_eq(static_cast<la::Index>(j));
     }
+  }
+}
+
+/// Counts what one element formed.
+void count_terms(const elem::ElementTerms& terms, FormedTerms& formed) {
+  ++formed.elements;
+  formed.k2_elements += terms.axial_load ? 1 : 0;
+  formed.tip_mass_elements +=
+      (terms.tip_mass_at_right_node || (terms.axial_load && terms.tip_mass > 0.0)) ? 1 : 0;
+}
+
+/// global += element at dofs: one 4×4 block when the DOFs are consecutive and free (every
+/// element but those at a constraint), else la::scatter_add.
+void scatter(la::Matrix& global, const la::Matrix4& element, const std::array<la::Index, 4>& dofs) {
+  const la::Index d0 = dofs[0];
+  if (d0 >= 0 && dofs[1] == d0 + 1 && dofs[2] == d0 + 2 && dofs[3] == d0 + 3) {
+    global.block<4, 4>(d0, d0) += element;
+  } else {
+    la::scatter_add(global, element, dofs);
   }
 }
 
@@ -252,12 +271,14 @@ ModalResult natural_frequency_values(const db::Model& model, const double L) {
 
 BeamSystem::BeamSystem(db::Model model) : model_(std::move(model)) {
   free_dofs_.reserve(static_cast<std::size_t>(model_.n_elements()));
+  all_dofs_.reserve(static_cast<std::size_t>(model_.n_elements()));
   for (const db::Element& el : model_.elements()) {
     std::array<la::Index, 4> dofs{};
     for (std::size_t j = 0; j < 4; ++j) {
       dofs[j] = model_.free_dof(el.dofs[j]);
     }
     free_dofs_.push_back(dofs);
+    all_dofs_.push_back(el.dofs);
     for (const la::Index a : dofs) {
       for (const la::Index b : dofs) {
         if (a >= 0 && b >= 0) {
@@ -319,9 +340,33 @@ FormedTerms BeamSystem::assemble_parts(const db::AxialState& s, const bool const
   return assemble_impl(s, model_.frozen_rotation(), constrained, nullptr, &out);
 }
 
+void BeamSystem::assemble_system(const db::AxialState& s, const db::RotationState& r,
+                                 const std::vector<std::array<la::Index, 4>>& dofs,
+                                 FormedTerms& formed, SystemMatrices& sys) const {
+  // Speed (NFR-INT-1): the step's three matrices in one pass per element (elem::step_matrices;
+  // the general path's to round-off, M bit for bit), a block add per element.
+  const bool rotating = model_.effects().rotation;
+  elem::StepMatrices em;
+  for (int e = 0; e < model_.n_elements(); ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    const elem::ElementTerms terms = model_.terms(e, s.L_ddot);
+    elem::step_matrices(model_.kinematics(e, s), model_.properties(e), terms, formed.alpha_c,
+                        formed.beta_c, em);
+    count_terms(terms, formed);
+    scatter(sys.M, em.m, dofs[ue]);
+    scatter(sys.C, em.c, dofs[ue]);
+    scatter(sys.K, em.k_eq, dofs[ue]);
+    if (rotating) {  // only when the scene rotates (a zero rotation forms nothing)
+      add_rotation(model_, e, s, r, terms, em.m, dofs[ue], sys);
+      ++formed.rotation_elements;
+    }
+  }
+}
+
 FormedTerms BeamSystem::assemble_impl(const db::AxialState& s, const db::RotationState& r,
                                       const bool constrained, SystemMatrices* sys,
                                       SystemParts* parts) const {
+  FLEXB_ASSERT((sys == nullptr) != (parts == nullptr));  // one of the two, from the callers
   require_finite("BeamSystem::assemble", "L", s.L);
   require_finite("BeamSystem::assemble", "L_dot", s.L_dot);
   require_finite("BeamSystem::assemble", "L_ddot", s.L_ddot);
@@ -348,38 +393,18 @@ FormedTerms BeamSystem::assemble_impl(const db::AxialState& s, const db::Rotatio
     }
   }
 
-  const bool rotating = model_.effects().rotation;
-  elem::ElementMatrices em;
+  if (parts == nullptr) {
+    assemble_system(s, r, dofs_of(constrained), formed, *sys);
+    return formed;
+  }
+  elem::ElementMatrices em;  // the parts: every term on its own (sys is not asked for here)
   for (int e = 0; e < model_.n_elements(); ++e) {
-    const auto ue = static_cast<std::size_t>(e);
-    const std::array<la::Index, 4>& dofs =
-        constrained ? free_dofs_[ue] : model_.elements()[ue].dofs;
     const elem::ElementTerms terms = model_.terms(e, s.L_ddot);
     elem::element_matrices(model_.kinematics(e, s), model_.properties(e), terms, em);
-    ++formed.elements;
-    formed.k2_elements += terms.axial_load ? 1 : 0;
-    formed.tip_mass_elements +=
-        (terms.tip_mass_at_right_node || (terms.axial_load && terms.tip_mass > 0.0)) ? 1 : 0;
-    if (sys != nullptr) {
-      la::scatter_add(sys->M, em.m, dofs);
-      la::scatter_add(sys->K, em.k_eq, dofs);
-      if (formed.damping) {
-        // C_eq + C_p, C_p = α_c M + β_c K element by element (4.2): one scatter.
-        const la::Matrix4 c = em.c_eq + formed.alpha_c * em.m + formed.beta_c * em.k;
-        la::scatter_add(sys->C, c, dofs);
-      } else {
-        la::scatter_add(sys->C, em.c_eq, dofs);
-      }
-      if (rotating) {  // only when the scene rotates (a zero rotation forms nothing)
-        add_rotation(model_, e, s, r, terms, em, dofs, *sys);
-        ++formed.rotation_elements;
-      }
-    }
-    if (parts != nullptr) {
-      add_parts(em, dofs, *parts);
-    }
+    count_terms(terms, formed);
+    add_parts(em, dofs_of(constrained)[static_cast<std::size_t>(e)], *parts);
   }
-  if (parts != nullptr && formed.damping) {
+  if (formed.damping) {
     parts->C_p = formed.alpha_c * parts->M + formed.beta_c * parts->K;
   }
   return formed;

@@ -101,8 +101,17 @@ public:
 private:
   FormedTerms assemble_impl(const db::AxialState& s, const db::RotationState& r,
                             bool constrained, SystemMatrices* sys, SystemParts* parts) const;
+  /// The system matrices alone (assemble_impl without parts), over the DOFs dofs.
+  void assemble_system(const db::AxialState& s, const db::RotationState& r,
+                       const std::vector<std::array<la::Index, 4>>& dofs, FormedTerms& formed,
+                       SystemMatrices& sys) const;
+  /// The per-element DOFs: free_dofs_ (constrained) or all unconstrained DOFs.
+  [[nodiscard]] const std::vector<std::array<la::Index, 4>>& dofs_of(bool constrained) const {
+    return constrained ? free_dofs_ : all_dofs_;
+  }
   db::Model model_;
   std::vector<std::array<la::Index, 4>> free_dofs_;  // per element, −1 = constrained
+  std::vector<std::array<la::Index, 4>> all_dofs_;   // per element, over every DOF
   la::Index bandwidth_ = 0;                          // max |i − j| over each element's free DOFs
   // {L_ref, ω1(L_ref), ω2(L_ref)} when the model's frequencies scale exactly as 1/L² (no tip
   // mass, every element length ∝ L) and damping is on; L_ref = 0: solve at each L.

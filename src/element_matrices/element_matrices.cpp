@@ -125,6 +125,34 @@ Moments make_moments() {
 // 4×4 scalings instead of the quadrature).
 const Moments kMoments = make_moments();
 
+/// The combined moments of step_matrices: with T_ij = s_i + s_j (s = [0, 1, 0, 1], the power of
+/// l in P), ṁ = ρA l̇ B∘((1 + T)∘A_pp), c2 − c2ᵀ = ρA B∘(l̇ (A_pg − A_pgᵀ) + ḋ (A_p1 − A_p1ᵀ)),
+/// ċ2 = ρA B∘((l̇²/l) T∘A_pg + (l̇ḋ/l) T∘A_p1 + l̈ A_pg + d̈ A_p1), k1 = (ρA/l) B∘(l̇² A_gg +
+/// l̇ḋ (A_g1 + A_g1ᵀ) + ḋ² A_o1), B_ij = l^(T_ij) (from the diagonal scalings P, Q = P/l,
+/// P_l of element_matrices).
+struct StepMoments {
+  la::Matrix4 c_ld;   ///< (1 + T)∘A_pp + A_pg − A_pgᵀ: c_eq's coefficient of ρA l̇
+  la::Matrix4 c_dd;   ///< A_p1 − A_p1ᵀ: c_eq's coefficient of ρA ḋ
+  la::Matrix4 k_ld2;  ///< T∘A_pg − A_gg: k_eq's coefficient of ρA l̇²/l
+  la::Matrix4 k_ldd;  ///< T∘A_p1 − (A_g1 + A_g1ᵀ): k_eq's coefficient of ρA l̇ḋ/l
+};
+
+StepMoments make_step_moments(const Moments& mo) {
+  la::Matrix4 t;
+  const std::array<double, 4> s{0.0, 1.0, 0.0, 1.0};
+  for (la::Index i = 0; i < 4; ++i) {
+    for (la::Index j = 0; j < 4; ++j) {
+      t(i, j) = s[static_cast<std::size_t>(i)] + s[static_cast<std::size_t>(j)];
+    }
+  }
+  const la::Matrix4 one_t = t + la::Matrix4::Ones();
+  return {one_t.cwiseProduct(mo.p_p) + mo.p_g - mo.p_g.transpose(),
+          mo.p_1 - mo.p_1.transpose(), t.cwiseProduct(mo.p_g) - mo.g_g,
+          t.cwiseProduct(mo.p_1) - (mo.g_1 + mo.g_1.transpose())};
+}
+
+const StepMoments kStepMoments = make_step_moments(kMoments);
+
 void check_inputs(const ElementKinematics& kin, const ElementProperties& props,
                   const ElementTerms& terms) {
   // String literals only: a passing check allocates nothing.
@@ -219,6 +247,45 @@ void element_matrices(const ElementKinematics& kin, const ElementProperties& pro
 
   out.c_eq = out.m_dot + out.c2 - out.c2.transpose();
   out.k_eq = out.k + out.c2_dot - out.k1 - out.k2;
+}
+
+void step_matrices(const ElementKinematics& kin, const ElementProperties& props,
+                   const ElementTerms& terms, const double alpha, const double beta,
+                   StepMatrices& out) {
+  check_inputs(kin, props, terms);
+  const Moments& mo = kMoments;
+  const StepMoments& sm = kStepMoments;
+  const double l = kin.l;
+  const double il = 1.0 / l;
+  const double rA = props.rho_A;
+  const la::Vector4 P(1.0, l, 1.0, l);
+  const auto dP = P.asDiagonal();
+  out.m.noalias() = (rA * l) * (dP * mo.p_p * dP);  // element_matrices' expression
+  if (terms.tip_mass_at_right_node) {
+    out.m(2, 2) += terms.tip_mass;  // (4.10)
+  }
+  if (terms.tip_mass_at_left_node) {
+    out.m(0, 0) += terms.tip_mass;
+  }
+  const la::Matrix4 B = P * P.transpose();  // l^(s_i + s_j)
+  const double ld = kin.l_dot;
+  const double dd = kin.d_dot;
+  out.c = B.cwiseProduct((rA * ld) * sm.c_ld + (rA * dd) * sm.c_dd);
+  const double ei = props.EI * il * il * il;
+  la::Matrix4 inner = ei * mo.s_2 + (rA * ld * ld * il) * sm.k_ld2 +
+                      (rA * ld * dd * il) * sm.k_ldd - (rA * dd * dd * il) * mo.o_1;
+  if (kin.l_ddot != 0.0 || kin.d_ddot != 0.0) {  // ċ2's part in l̈, d̈ (zero otherwise)
+    inner += (rA * kin.l_ddot) * mo.p_g + (rA * kin.d_ddot) * mo.p_1;
+  }
+  if (terms.axial_load) {  // k2 = Q (a0 A_1 − a1 A_x1) Q, Q_i Q_j = B_ij / l²
+    const double a0 = kin.L_ddot * l * (rA * kin.d + terms.tip_mass);
+    const double a1 = kin.L_ddot * l * rA * l;
+    inner -= (il * il) * (a0 * mo.a_1 - a1 * mo.a_x1);
+  }
+  out.k_eq = B.cwiseProduct(inner);
+  if (alpha != 0.0 || beta != 0.0) {
+    out.c += alpha * out.m + (beta * ei) * B.cwiseProduct(mo.s_2);
+  }
 }
 
 namespace {

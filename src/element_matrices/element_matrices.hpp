@@ -91,6 +91,23 @@ struct ShapeFunctions {
 void element_matrices(const ElementKinematics& kin, const ElementProperties& props,
                       const ElementTerms& terms, ElementMatrices& out);
 
+/// The three matrices a time step assembles (NFR-INT-1): the element's share of M, of C (with
+/// the Rayleigh term C_p = α m + β k element by element, (4.2)) and of K_eq.
+struct StepMatrices {
+  la::Matrix4 m;     ///< as ElementMatrices::m, bit for bit (with the tip mass)
+  la::Matrix4 c;     ///< c_eq + α m + β k (α = β = 0: c_eq)
+  la::Matrix4 k_eq;  ///< k + ċ2 − k1 − k2
+};
+
+/// As element_matrices() followed by c = c_eq + α m + β k, in one pass: every entry of the
+/// element's matrices is l^(s_i + s_j) (s = [0, 1, 0, 1]) times a combination of constant
+/// moment matrices, so c and k_eq are formed entry by entry from combined moments without the
+/// seven intermediate matrices. Equal to the general path to round-off (m bit for bit; c, k_eq
+/// within a few ulp of their largest term: tests/element_matrices). Pre and exceptions as
+/// element_matrices(); α (1/s), β (s) finite.
+void step_matrices(const ElementKinematics& kin, const ElementProperties& props,
+                   const ElementTerms& terms, double alpha, double beta, StepMatrices& out);
+
 /// The prescribed rotation of the frame about Z seen by one planar element (Ch. 6 restricted to
 /// the XY plane, ω = ω_z e_Z, no translation of the origin V = 0), with the element's place in
 /// the frame: X0 the left node's X (distance from the rotation axis), the material moving along X

@@ -51,72 +51,80 @@ std::pair<Index, Index> bandwidths(const Matrix& a) {
   return {kl, ku};
 }
 
-/// In-place LU with partial pivoting of the n×n column-major a (LAPACK getf2); piv[k] the row
-/// exchanged with k. A zero pivot column is left as it is (pivot_status reports it).
-inline void small_lu(double* a, const Index n, Index* piv) {
-  for (Index k = 0; k < n; ++k) {
-    double* ck = a + k * n;
-    Index p = k;
-    double best = std::abs(ck[k]);
-    for (Index i = k + 1; i < n; ++i) {
+/// In-place LU with partial pivoting of the N×N column-major a (LAPACK getf2, right-looking,
+/// column K at a time); piv[k] the row exchanged with k. A zero pivot column is left as it is
+/// (pivot_status reports it). One instance per size N ≤ kStepSmallDense, each loop's trip count
+/// fixed and the loops unrolled (NFR-INT-1): the operations and their order are those of the
+/// loop over a run-time n it replaces, so the factors are the same to the last bit.
+template <Index N, Index K>
+inline void small_lu_column(double* a, Index* piv) {
+  if constexpr (K < N) {
+    double* ck = a + K * N;
+    Index p = K;
+    double best = std::abs(ck[K]);
+#pragma GCC unroll 16
+    for (Index i = K + 1; i < N; ++i) {
       if (std::abs(ck[i]) > best) {
         best = std::abs(ck[i]);
         p = i;
       }
     }
-    piv[k] = p;
-    if (p != k) {
-      for (Index j = 0; j < n; ++j) {
-        std::swap(a[j * n + k], a[j * n + p]);
+    piv[K] = p;
+    if (p != K) {
+#pragma GCC unroll 16
+      for (Index j = 0; j < N; ++j) {
+        std::swap(a[j * N + K], a[j * N + p]);
       }
     }
-    if (best == 0.0) {
-      continue;
-    }
-    const double inv = 1.0 / ck[k];
-    for (Index i = k + 1; i < n; ++i) {
-      ck[i] *= inv;
-    }
-    for (Index j = k + 1; j < n; ++j) {
-      double* cj = a + j * n;
-      const double akj = cj[k];
-      for (Index i = k + 1; i < n; ++i) {
-        cj[i] -= ck[i] * akj;
+    if (best != 0.0) {
+      const double inv = 1.0 / ck[K];
+#pragma GCC unroll 16
+      for (Index i = K + 1; i < N; ++i) {
+        ck[i] *= inv;
+      }
+#pragma GCC unroll 16
+      for (Index j = K + 1; j < N; ++j) {
+        double* cj = a + j * N;
+        const double akj = cj[K];
+#pragma GCC unroll 16
+        for (Index i = K + 1; i < N; ++i) {
+          cj[i] -= ck[i] * akj;
+        }
       }
     }
+    small_lu_column<N, K + 1>(a, piv);
   }
 }
-
-/// x ← A⁻¹x with the factors of small_lu.
-inline void small_solve(const double* a, const Index n, const Index* piv, double* x) {
-  for (Index k = 0; k < n; ++k) {
+template <Index N>
+void small_lu_n(double* a, Index* piv) {
+  small_lu_column<N, 0>(a, piv);
+}
+/// x ← A⁻¹x with the factors of small_lu_n (the row interchanges, then L y = P b, U x = y).
+template <Index N>
+void small_solve_n(const double* a, const Index* piv, double* x) {
+#pragma GCC unroll 16
+  for (Index k = 0; k < N; ++k) {
     std::swap(x[k], x[piv[k]]);
   }
-  for (Index j = 0; j < n; ++j) {  // L y = P b, unit diagonal, column by column
+#pragma GCC unroll 16
+  for (Index j = 0; j < N; ++j) {  // L y = P b, unit diagonal, column by column
     const double xj = x[j];
-    const double* cj = a + j * n;
-    for (Index i = j + 1; i < n; ++i) {
+    const double* cj = a + j * N;
+#pragma GCC unroll 16
+    for (Index i = j + 1; i < N; ++i) {
       x[i] -= cj[i] * xj;
     }
   }
-  for (Index j = n - 1; j >= 0; --j) {  // U x = y
-    const double* cj = a + j * n;
+#pragma GCC unroll 16
+  for (Index j = N - 1; j >= 0; --j) {  // U x = y
+    const double* cj = a + j * N;
     x[j] /= cj[j];
     const double xj = x[j];
+#pragma GCC unroll 16
     for (Index i = 0; i < j; ++i) {
       x[i] -= cj[i] * xj;
     }
   }
-}
-
-/// small_lu and small_solve with n known at compile time (the loops unrolled), one per size.
-template <Index N>
-void small_lu_n(double* a, Index* piv) {
-  small_lu(a, N, piv);
-}
-template <Index N>
-void small_solve_n(const double* a, const Index* piv, double* x) {
-  small_solve(a, N, piv, x);
 }
 using SmallLu = void (*)(double*, Index*);
 using SmallSolve = void (*)(const double*, const Index*, double*);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -129,26 +130,34 @@ std::vector<std::filesystem::path> clear_outputs(const std::filesystem::path& di
 
 // ---- CSV ------------------------------------------------------------------------------------
 
-void CsvCell::write(std::ostream& out) const {
+void CsvCell::append(std::string& line) const {
   if (const auto* x = std::get_if<double>(&value_)) {
     if (std::isfinite(*x)) {  // no "nan" or "inf" in a file a user parses: an empty cell
-      out << format_double(*x);
+      std::array<char, 32> buffer{};  // the shortest round-trip text, as format_double
+      const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *x);
+      line.append(buffer.data(), result.ptr);
     }
     return;
   }
   const std::string_view s = std::get<std::string_view>(value_);
   if (s.find_first_of(",\"\r\n") == std::string_view::npos) {
-    out << s;
+    line += s;
     return;
   }
-  out << '"';
+  line += '"';
   for (const char ch : s) {
     if (ch == '"') {
-      out << '"';
+      line += '"';
     }
-    out << ch;
+    line += ch;
   }
-  out << '"';
+  line += '"';
+}
+
+void CsvCell::write(std::ostream& out) const {
+  std::string text;
+  append(text);
+  out << text;
 }
 
 CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string> columns)
@@ -156,24 +165,28 @@ CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string> columns)
   require(!columns_.empty(), "CsvWriter", "columns.size()", 0.0, "at least one column");
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     if (i > 0) {
-      out_ << ',';
+      line_ += ',';
     }
-    CsvCell(std::string_view(columns_[i])).write(out_);
+    CsvCell(std::string_view(columns_[i])).append(line_);
   }
-  out_ << '\n';
+  line_ += '\n';
+  out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
 }
 
 void CsvWriter::row(const std::span<const CsvCell> cells) {
-  require(cells.size() == columns_.size(), "CsvWriter::row", "cells.size()",
-          static_cast<double>(cells.size()),
-          "the number of columns, " + std::to_string(columns_.size()));
+  if (cells.size() != columns_.size()) {  // (the message built only on failure)
+    require(false, "CsvWriter::row", "cells.size()", static_cast<double>(cells.size()),
+            "the number of columns, " + std::to_string(columns_.size()));
+  }
+  line_.clear();  // keeps its capacity: no allocation once the longest row was formed
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (i > 0) {
-      out_ << ',';
+      line_ += ',';
     }
-    cells[i].write(out_);
+    cells[i].append(line_);
   }
-  out_ << '\n';
+  line_ += '\n';
+  out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
   ++rows_;
 }
 

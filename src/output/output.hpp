@@ -85,6 +85,9 @@ public:
   CsvCell(const char* s) : value_(std::string_view(s)) {}
   CsvCell(const std::string& s) : value_(std::string_view(s)) {}
   void write(std::ostream& out) const;
+  /// Appends the cell's text (as write() writes it) to line: std::to_chars into the string,
+  /// no stream formatting (CsvWriter::row, NFR-OUT-1).
+  void append(std::string& line) const;
 
 private:
   std::variant<double, std::string_view> value_;
@@ -105,6 +108,7 @@ public:
 private:
   std::ostream& out_;
   std::vector<std::string> columns_;
+  std::string line_;  // the row being formed, handed to the stream in one write
   std::size_t rows_ = 0;
 };
 

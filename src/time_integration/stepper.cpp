@@ -95,34 +95,49 @@ BandRows band_rows(const la::Index j, const la::Index n, const la::Index b) {
   return {std::max<la::Index>(0, j - b), std::min<la::Index>(n - 1, j + b)};
 }
 
-/// out = c_m M + c_c C + c_k K on the band (entries outside it are left as they are: zero);
-/// false when an entry is not finite.
-bool band_combination(const double c_m, const la::Matrix& m, const double c_c,
-                      const la::Matrix& c, const double c_k, const la::Matrix& k,
-                      const la::Index b, la::Matrix& out) {
-  const la::Index n = out.rows();
+/// The coefficients of the step's equilibrium: S = c_m M + c_c C + c_k K and
+/// rhs = F − M a_w − C v_w − K y_w (a_w = α_m Ÿ_n, v_w, y_w the weighted predictors).
+struct Effective {
+  double c_m;
+  double c_c;
+  double c_k;
+};
+
+/// S and rhs of the step in one pass over the band of M, C, K (entries of S outside it are left
+/// as they are: zero); false when an entry of S or rhs is not finite. a_w is used only when
+/// with_mass (α_m ≠ 0).
+bool effective_system(const Effective& e, const dyn::SystemMatrices& m, const la::Vector& a_w,
+                      const bool with_mass, const la::Vector& v_w, const la::Vector& y_w,
+                      const la::Index b, la::Matrix& s, la::Vector& rhs) {
+  const la::Index n = s.rows();
+  rhs = m.F;
   double sum = 0.0;  // NaN or inf when an entry is
   for (la::Index j = 0; j < n; ++j) {
     const BandRows r = band_rows(j, n, b);
-    for (la::Index i = r.first; i <= r.last; ++i) {
-      out(i, j) = c_m * m(i, j) + c_c * c(i, j) + c_k * k(i, j);
-      sum += out(i, j) * 0.0;  // 0 for a finite entry, NaN otherwise
+    const double* mj = m.M.col(j).data();
+    const double* cj = m.C.col(j).data();
+    const double* kj = m.K.col(j).data();
+    double* sj = s.col(j).data();
+    double* out = rhs.data();
+    const double vj = v_w(j);
+    const double yj = y_w(j);
+    if (with_mass) {
+      const double aj = a_w(j);
+      for (la::Index i = r.first; i <= r.last; ++i) {
+        out[i] -= mj[i] * aj;
+      }
     }
+    for (la::Index i = r.first; i <= r.last; ++i) {
+      sj[i] = e.c_m * mj[i] + e.c_c * cj[i] + e.c_k * kj[i];
+      out[i] -= cj[i] * vj;
+      out[i] -= kj[i] * yj;
+      sum += sj[i] * 0.0;  // 0 for a finite entry, NaN otherwise
+    }
+  }
+  for (la::Index i = 0; i < n; ++i) {
+    sum += rhs(i) * 0.0;
   }
   return sum == 0.0;
-}
-
-/// y −= A x for A zero outside the half-bandwidth b.
-void band_subtract_product(const la::Matrix& a, const la::Vector& x, const la::Index b,
-                           la::Vector& y) {
-  const la::Index n = a.rows();
-  for (la::Index j = 0; j < n; ++j) {
-    const BandRows r = band_rows(j, n, b);
-    const double xj = x(j);
-    for (la::Index i = r.first; i <= r.last; ++i) {
-      y(i) -= a(i, j) * xj;
-    }
-  }
 }
 
 /// A = B on the band (bitwise), and the copy B → A on it.
@@ -138,15 +153,6 @@ bool band_equal(const la::Matrix& a, const la::Matrix& other, const la::Index b)
   }
   return true;
 }
-void band_copy(const la::Matrix& from, const la::Index b, la::Matrix& to) {
-  const la::Index n = from.rows();
-  for (la::Index j = 0; j < n; ++j) {
-    const BandRows r = band_rows(j, n, b);
-    to.col(j).segment(r.first, r.last - r.first + 1) =
-        from.col(j).segment(r.first, r.last - r.first + 1);
-  }
-}
-
 }  // namespace
 
 Stepper::Stepper(dyn::SystemMatrices initial, const dyn::SecondOrderSystem& system,
@@ -158,6 +164,8 @@ Stepper::Stepper(dyn::SystemMatrices initial, const dyn::SecondOrderSystem& syst
   yp_ = la::zeros(n);
   vp_ = la::zeros(n);
   work_ = la::zeros(n);
+  y_work_ = la::zeros(n);
+  mass_work_ = la::zeros(n);
   measure_work_ = la::zeros(n);
   s_matrix_ = la::zeros(n, n);
   factored_ = la::zeros(n, n);
@@ -187,25 +195,25 @@ StepResult Stepper::step(const State& s, const double h, State& out) {
   vp_ = s.v + (h * (1.0 - f_.gamma)) * s.a;
   const double wf = 1.0 - f_.alpha_f;
   // Equilibrium at t_{n+1−α_f} (Eq. 36 for Newmark), solved for Ÿ_{n+1}; M, C, K are zero
-  // outside the system's band, so every product is taken on the band only (NFR-INT-4).
-  const bool finite = band_combination(1.0 - f_.alpha_m, mats_.M, wf * f_.gamma * h, mats_.C,
-                                       wf * f_.beta * h * h, mats_.K, band_, s_matrix_);
+  // outside the system's band, so every product is taken on the band only (NFR-INT-4):
   // rhs = F − α_m M Ÿ_n − C (w_f Ṽ + α_f Ẏ_n) − K (w_f Ỹ + α_f Y_n).
-  rhs_ = mats_.F;
-  if (f_.alpha_m != 0.0) {
-    work_ = f_.alpha_m * s.a;
-    band_subtract_product(mats_.M, work_, band_, rhs_);
+  const bool with_mass = f_.alpha_m != 0.0;
+  if (with_mass) {
+    mass_work_ = f_.alpha_m * s.a;
   }
   work_ = wf * vp_ + f_.alpha_f * s.v;
-  band_subtract_product(mats_.C, work_, band_, rhs_);
-  work_ = wf * yp_ + f_.alpha_f * s.y;
-  band_subtract_product(mats_.K, work_, band_, rhs_);
-  if (!finite || !rhs_.allFinite()) {
+  y_work_ = wf * yp_ + f_.alpha_f * s.y;
+  const Effective e{1.0 - f_.alpha_m, wf * f_.gamma * h, wf * f_.beta * h * h};
+  if (!effective_system(e, mats_, mass_work_, with_mass, work_, y_work_, band_, s_matrix_,
+                        rhs_)) {
     return StepResult::non_finite;
   }
+  // The factorisation is reused when S is bitwise the factorised one; otherwise S is
+  // factorised and becomes that one (a swap, not a copy: the next step overwrites the band of
+  // the other, whose entries outside the band are zero as S's).
   if (!has_factor_ || !band_equal(s_matrix_, factored_, band_)) {
     lu_.factor(s_matrix_, band_, band_);
-    band_copy(s_matrix_, band_, factored_);
+    std::swap(s_matrix_, factored_);
     has_factor_ = true;
     ++factorisations_;
   }

@@ -68,7 +68,9 @@ private:
   la::Vector rhs_;
   la::Vector yp_;
   la::Vector vp_;
-  la::Vector work_;
+  la::Vector work_;       // C's weighted predictor w_f Ṽ + α_f Ẏ_n
+  la::Vector y_work_;     // K's weighted predictor w_f Ỹ + α_f Y_n
+  la::Vector mass_work_;  // α_m Ÿ_n (generalised-α)
   la::Vector measure_work_;
 };
 

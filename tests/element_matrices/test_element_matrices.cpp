@@ -9,8 +9,11 @@
 #include "flexb_test_support.hpp"
 #include "linear_solvers/linear_solvers.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 
 namespace {
 
@@ -376,4 +379,67 @@ TEST(ElementMatrices, RejectsArgumentsOutsideTheirRange) {
   EXPECT_TRUE(throws_with<InvalidArgument>([&] { (void)element_matrices(kin, kProps, {true, -0.5, false}); }, "tip_mass = -0.5"));
   EXPECT_TRUE(throws_with<InvalidArgument>([] { (void)flexb::elem::shape_functions(0.8, 0.7); }, "x = 0.8"));
   EXPECT_TRUE(throws_with<InvalidArgument>([] { (void)flexb::elem::shape_functions(0.0, -0.7); }, "l = -0.7"));
+}
+
+namespace {
+
+/// A deterministic stream of values in [lo, hi] (a 64-bit LCG, Knuth's MMIX constants).
+class Draws {
+public:
+  double next(const double lo, const double hi) {
+    state_ = state_ * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state_ >> 11) * 0x1.0p-53;
+    return lo + (hi - lo) * u;
+  }
+
+private:
+  std::uint64_t state_ = 0x9E3779B97F4A7C15ULL;
+};
+
+}  // namespace
+
+// @req NFR-INT-1 NFR-INT-5 R-ELEM-2
+// The step's one-pass matrices (elem::step_matrices) equal the general path's m (bit for bit),
+// c_eq + α m + β k and k_eq on 200 random-ish instants: l in [0.01, 3] m, every rate of either
+// sign, ρA, EI, a tip mass at either node or none, k2 formed or not, α, β zero or not. Bound:
+// the two paths sum the same products in another association, so an entry differs by a few
+// units of round-off of the largest term that enters it: 64 ε × (the largest entry of m, ṁ,
+// c2, k, k1, ċ2, k2, α m, β k), ε = 2.2e-16 (the entries of k_eq cancel down to 1e-3 of their
+// terms at large l, so the bound is relative to the terms, not to the result).
+TEST(ElementMatrices, StepMatricesEqualTheGeneralPath) {
+  Draws draw;
+  constexpr double kUlps = 64.0 * 2.220446049250313e-16;
+  for (int trial = 0; trial < 200; ++trial) {
+    const double l = draw.next(0.01, 3.0);
+    const ElementKinematics kin{l,
+                                draw.next(-0.5, 0.5),
+                                trial % 3 == 0 ? 0.0 : draw.next(-2.0, 2.0),
+                                draw.next(0.0, 5.0),
+                                draw.next(-0.5, 0.5),
+                                trial % 3 == 0 ? 0.0 : draw.next(-2.0, 2.0),
+                                draw.next(-3.0, 3.0)};
+    const ElementProperties props{draw.next(0.1, 10.0), trial % 7 == 0 ? 0.0 : draw.next(0.5, 20.0)};
+    ElementTerms terms;
+    terms.axial_load = trial % 2 == 0;
+    terms.tip_mass = trial % 5 == 0 ? 0.0 : draw.next(0.0, 2.0);
+    terms.tip_mass_at_right_node = trial % 4 == 1;
+    terms.tip_mass_at_left_node = trial % 4 == 2;
+    const double alpha = trial % 3 == 1 ? 0.0 : draw.next(0.0, 5.0);
+    const double beta = trial % 3 == 1 ? 0.0 : draw.next(0.0, 1e-3);
+    const ElementMatrices g = element_matrices(kin, props, terms);
+    flexb::elem::StepMatrices f;
+    flexb::elem::step_matrices(kin, props, terms, alpha, beta, f);
+    EXPECT_EQ(f.m, g.m) << "trial " << trial;
+    const Matrix4 c = g.c_eq + alpha * g.m + beta * g.k;
+    double scale = 0.0;
+    for (const Matrix4* a : {&g.m, &g.m_dot, &g.c2, &g.k, &g.k1, &g.c2_dot, &g.k2}) {
+      scale = std::max(scale, a->cwiseAbs().maxCoeff());
+    }
+    scale = std::max({scale, alpha * g.m.cwiseAbs().maxCoeff(), beta * g.k.cwiseAbs().maxCoeff()});
+    EXPECT_LE((f.c - c).cwiseAbs().maxCoeff(), kUlps * scale) << "trial " << trial;
+    EXPECT_LE((f.k_eq - g.k_eq).cwiseAbs().maxCoeff(), kUlps * scale) << "trial " << trial;
+  }
+  EXPECT_THROW(flexb::elem::step_matrices(generic(-1.0), {1.0, 1.0}, {}, 0.0, 0.0,
+                                          *std::make_unique<flexb::elem::StepMatrices>()),
+               flexb::InvalidArgument);
 }

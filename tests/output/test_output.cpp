@@ -13,6 +13,9 @@
 #include "flexb_test_support.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -156,6 +159,44 @@ TEST(CsvWriter, StreamsRowsWithQuoting) {
   EXPECT_EQ(s.str().find("inf"), std::string::npos) << s.str();
   EXPECT_THROW(w.row({1.0}), flexb::InvalidArgument);
   EXPECT_THROW(out::CsvWriter(s, {}), flexb::InvalidArgument);
+}
+
+// @req R-OUT-2 NFR-OUT-1
+// The rows formed in a buffer by std::to_chars (CsvCell::append) are byte for byte what the
+// stream formatting of each value wrote before: format_double (the shortest round-trip text)
+// of each finite value joined by ",", an empty cell for a non-finite one. 20 000 doubles: random
+// bit patterns (every exponent, subnormals, both signs) and values of the history's kind
+// (k·1e-4 s, L(t), integers, powers of ten), six to a row.
+TEST(CsvWriter, BufferedRowsAreByteForByteTheFormattedValues) {
+  std::uint64_t state = 0x2545F4914F6CDD1DULL;
+  const auto next_bits = [&state] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  std::ostringstream s;
+  out::CsvWriter w(s, {"a", "b", "c", "d", "e", "f"});
+  std::string expected = "a,b,c,d,e,f\n";
+  for (int row = 0; row < 20000 / 6; ++row) {
+    std::array<double, 6> v{};
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::uint64_t bits = next_bits();
+      const double k = static_cast<double>(row * 6 + static_cast<int>(i));
+      switch (i) {
+        case 0: v[i] = k * 1e-4; break;
+        case 1: v[i] = 0.525 - 0.1145 * k * 1e-4; break;
+        case 2: v[i] = std::bit_cast<double>(bits); break;
+        case 3: v[i] = std::pow(10.0, static_cast<double>(row % 40 - 20)); break;
+        case 4: v[i] = static_cast<double>(static_cast<std::int64_t>(bits >> 20) - (1LL << 43)); break;
+        default: v[i] = std::bit_cast<double>(bits >> (row % 3)); break;
+      }
+      expected += (i > 0 ? "," : "") + (std::isfinite(v[i]) ? out::format_double(v[i]) : "");
+    }
+    w.row({v[0], v[1], v[2], v[3], v[4], v[5]});
+    expected += "\n";
+  }
+  EXPECT_EQ(s.str(), expected);
 }
 
 // @req R-OUT-3
