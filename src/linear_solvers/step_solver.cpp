@@ -54,8 +54,8 @@ std::pair<Index, Index> bandwidths(const Matrix& a) {
 /// In-place LU with partial pivoting of the N×N column-major a (LAPACK getf2, right-looking,
 /// column K at a time); piv[k] the row exchanged with k. A zero pivot column is left as it is
 /// (pivot_status reports it). One instance per size N ≤ kStepSmallDense, each loop's trip count
-/// fixed and the loops unrolled (NFR-INT-1): the operations and their order are those of the
-/// loop over a run-time n it replaces, so the factors are the same to the last bit.
+/// fixed and the loops unrolled (NFR-INT-5): the operations and their order are getf2's, the
+/// same for every N, so the factors are those of the loops over a run-time n to the last bit.
 template <Index N, Index K>
 inline void small_lu_column(double* a, Index* piv) {
   if constexpr (K < N) {
