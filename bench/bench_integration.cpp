@@ -126,6 +126,77 @@ void BM_ErrorVsJerkStepRatio(benchmark::State& state) {
   state.counters["constant_ratio"] = constant_work.steps / jerk_steps;
 }
 
+/// Yuh–Young test case 1 as the integrators' accuracy is compared on it: 4 elements, the modal
+/// damping refitted each instant, the static tip-load shape of 0.01 m, t ∈ [0, 1.4] s.
+verify::BeamCase test_case_1() {
+  verify::BeamCase c = verify::yuh_young_test_case(1, true);
+  c.tip_deflection = 0.01;
+  return c;
+}
+
+constexpr double kGrid = 1e-3;  // s: the tip is compared on this grid
+
+/// The reference tip on the 1 ms grid: Radau IIA with the constant step 1e-4 s (its error,
+/// estimated from the run at 2e-4 s as |R(h) − R(2h)|/(2⁵ − 1), is reported by
+/// BM_RadauTestCase1 as reference_error_m).
+struct RadauReference {
+  std::vector<double> tip;
+  double error = 0.0;
+};
+const RadauReference& radau_reference() {
+  static const RadauReference ref = [] {
+    const verify::BeamCase c = test_case_1();
+    integ::Options o = verify::thesis_options(c);
+    o.method = integ::Method::radau_iia;
+    o.control = integ::StepControl::constant;
+    o.output_interval = kGrid;
+    o.dt = 1e-4;
+    const verify::TipSamples fine = verify::sampled_tip(c, o, kGrid);
+    o.dt = 2e-4;
+    const verify::TipSamples coarse = verify::sampled_tip(c, o, kGrid);
+    return RadauReference{fine.tip, verify::max_difference(fine.tip, coarse.tip) / 31.0};
+  }();
+  return ref;
+}
+
+/// One error-controlled run of test case 1 per iteration (no sink: the solver's own work) with
+/// method and tolerance 10^(−range(0)); counters: steps, rejected steps and the max tip error on
+/// the 1 ms grid (a separate run with output_interval = 1 ms) against radau_reference().
+void error_controlled_case_1(benchmark::State& state, const integ::Method method) {
+  const verify::BeamCase c = test_case_1();
+  integ::Options o = verify::thesis_options(c);
+  o.method = method;
+  o.control = integ::StepControl::error;
+  o.tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
+  integ::Options sampled = o;
+  sampled.output_interval = kGrid;
+  const verify::TipSamples tip = verify::sampled_tip(c, sampled, kGrid);
+  const RadauReference& ref = radau_reference();
+  const flexb::db::Model model = verify::make_model(c);
+  const flexb::dyn::BeamSystem sys(model);
+  const flexb::la::Vector y0 = verify::initial_deflection(c, model);
+  const flexb::la::Vector v0 = flexb::la::zeros(model.n_dofs());
+  integ::Summary s;
+  for (auto _ : state) {
+    s = integ::integrate(sys, y0, v0, o);
+    benchmark::DoNotOptimize(s.final_state.y.data());
+  }
+  state.counters["steps"] = static_cast<double>(s.steps);
+  state.counters["rejected"] = static_cast<double>(s.rejected);
+  state.counters["error_m"] = verify::max_difference(tip.tip, ref.tip);
+  state.counters["reference_error_m"] = ref.error;
+}
+
+// Radau IIA (order 5) with its own error estimate on test case 1, tolerances 1e-5 … 1e-9.
+void BM_RadauTestCase1(benchmark::State& state) {
+  error_controlled_case_1(state, integ::Method::radau_iia);
+}
+
+// Newmark (1/4, 1/2) with the Zienkiewicz–Xie error control on the same case and tolerances.
+void BM_NewmarkErrorTestCase1(benchmark::State& state) {
+  error_controlled_case_1(state, integ::Method::newmark);
+}
+
 }  // namespace
 
 // @req NFR-INT-1
@@ -140,3 +211,7 @@ BENCHMARK(BM_NewmarkStepElements)->Arg(16)->Arg(64)->Arg(256);
 BENCHMARK(BM_YuhYoungTestCase1)->Unit(benchmark::kMillisecond);
 // @req NFR-INT-2
 BENCHMARK(BM_ErrorVsJerkStepRatio)->Unit(benchmark::kMillisecond)->Iterations(1);
+// @req R-INT-23
+BENCHMARK(BM_RadauTestCase1)->DenseRange(5, 9)->Unit(benchmark::kMillisecond);
+// @req R-INT-23
+BENCHMARK(BM_NewmarkErrorTestCase1)->DenseRange(5, 9)->Unit(benchmark::kMillisecond);

@@ -5,6 +5,7 @@
 
 #include "contracts/contracts.hpp"
 #include "linear_solvers/linear_solvers.hpp"
+#include "time_integration/radau.hpp"
 #include "time_integration/recorder.hpp"
 #include "time_integration/step_control.hpp"
 #include "time_integration/stepper.hpp"
@@ -23,6 +24,7 @@ std::string_view to_string(const Method method) {
   switch (method) {
     case Method::newmark: return "newmark";
     case Method::generalized_alpha: return "generalized-alpha";
+    case Method::radau_iia: return "radau-iia";
   }
   return "unknown";
 }
@@ -60,6 +62,9 @@ void check_options(const Options& o) {
           where, "newmark_delta", o.newmark_delta, "1/2 <= delta <= 1");
   require(std::isfinite(o.rho_infinity) && o.rho_infinity >= 0.0 && o.rho_infinity <= 1.0, where,
           "rho_infinity", o.rho_infinity, "0 <= rho_infinity <= 1");
+  require(o.method != Method::radau_iia || o.control != StepControl::jerk, where, "control",
+          static_cast<double>(static_cast<int>(o.control)),
+          "constant or error control with the Radau IIA method (the jerk rule is Newmark's)");
   require_finite(where, "t_start", o.t_start);
   require(std::isfinite(o.t_end) && o.t_end > o.t_start, where, "t_end", o.t_end,
           "a finite time > t_start s");
@@ -433,6 +438,9 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
                   const Observable& observable) {
   check_options(options);
   check_initial_state(system, y0, v0);
+  if (options.method == Method::radau_iia) {
+    return detail::integrate_radau(system, y0, v0, options, sink, observable);
+  }
   const std::clock_t cpu_start = std::clock();
   Run run(system, y0, v0, options, sink);
   if (const double n = estimated_steps(options); n > static_cast<double>(options.max_steps)) {

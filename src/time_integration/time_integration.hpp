@@ -17,6 +17,12 @@
 //    Equilibrium at t_{n+1−α_f}; all matrices and F are formed at t_{n+1−α_f}, where
 //    (1−α_m) Ÿ_{n+1} + α_m Ÿ_n approximates Ÿ to second order (Chung & Hulbert, Sec. 3).
 //
+//  - Radau IIA (3 stages, order 5, stiffly accurate, L-stable): Hairer, E. & Wanner, G. (1996).
+//    Solving Ordinary Differential Equations II, 2nd ed., Sec. IV.5 and IV.8. The three stage
+//    equilibria (each with its own matrices) solved as one linear system; its own embedded error
+//    estimate (IV.8.19–8.20) for the error rule (exponent 1/4), quintic Hermite dense output
+//    (radau.hpp, docs/integrators.md). Constant or error control only.
+//
 // Step controls
 //  - constant: Δt fixed (the last step is shortened to land on t_end).
 //  - jerk: the thesis's adaptive rule (App. C II, Eqs. 46–50): J = (Ÿ_n − Ÿ_{n−1})/Δt_n,
@@ -48,6 +54,7 @@ namespace flexb::integ {
 enum class Method {
   newmark,            ///< Newmark (α, δ), App. C
   generalized_alpha,  ///< Chung & Hulbert (1993), from ρ∞
+  radau_iia,          ///< Radau IIA, 3 stages, order 5 (Hairer & Wanner 1996); constant or error
 };
 
 enum class StepControl {

@@ -1,4 +1,4 @@
-flexb_test(NAME test_time_integration SOURCES test_time_integration.cpp
+flexb_test(NAME test_time_integration SOURCES test_time_integration.cpp test_radau.cpp
            USES time_integration linear_solvers)
 # A separate executable: it links the allocation-counting operator new of tests/support.
 flexb_test(NAME test_step_allocations SOURCES test_step_allocations.cpp

@@ -1,0 +1,631 @@
+// Time integration, internal: the Radau IIA (order 5) run (see radau.hpp).
+//
+// The step. For ẋ = f(t, x), x = (Y, Ẏ), the three stages at t_n + c_i h satisfy
+// X_i = x_n + h Σ_j a_ij f(t_j, X_j) (Hairer & Wanner 1996, Table IV.5.6). With the stage
+// accelerations A_j as unknowns the stage velocities and displacements are
+//   V_i = Ẏ_n + h Σ_j a_ij A_j,   Q_i = Y_n + c_i h Ẏ_n + h² Σ_j (a²)_ij A_j   (Σ_j a_ij = c_i),
+// and equilibrium at each stage time, M_i A_i + C_i V_i + K_i Q_i = F_i, is one linear system of
+// 3n unknowns: block (i, j) = δ_ij M_i + h a_ij C_i + h² (a²)_ij K_i, right-hand side
+// F_i − C_i Ẏ_n − K_i (Y_n + c_i h Ẏ_n). The system is linear, so the stage equations are solved
+// exactly (no Newton iteration), with each stage's own matrices (no frozen Jacobian). The unknowns
+// are interleaved (index 3 k + i for DOF k, stage i), so that the 3n × 3n matrix is banded with
+// half-bandwidth 3b + 2 when M, C, K have half-bandwidth b. The method is stiffly accurate
+// (c_3 = 1, b_j = a_3j): Y_{n+1} = Q_3, Ẏ_{n+1} = V_3, and Ÿ_{n+1} = A_3 satisfies equilibrium at
+// t_{n+1} exactly.
+//
+// The error estimate (Hairer & Wanner 1996, Eqs. IV.8.19–8.20, as RADAU5 computes it): with
+// Z_i = X_i − x_n, γ0 the real eigenvalue of A, e = γ0 (d_1, d_2, d_3),
+// d = (−(13 + 7√6)/3, (−13 + 7√6)/3, −1/3),
+//   err = (I − h γ0 J)⁻¹ [h γ0 f(t_n, x_n) + Σ_i e_i Z_i],   J = [0 I; −M⁻¹K −M⁻¹C] at t_{n+1}:
+// the difference of the order-5 solution and an embedded order-3 one, filtered by
+// (I − h γ0 J)⁻¹ so that it stays bounded on the stiff (heavily damped) modes. In the second-order
+// unknowns, with g = h γ0: (M + g C + g² K) err_v = M r_v − g K r_y, err_y = r_y + g err_v.
+// Its displacement part is the step's local error: ‖err_y‖∞ / S, S as for the other methods.
+#include "time_integration/radau.hpp"
+
+#include "contracts/contracts.hpp"
+#include "linear_solvers/linear_solvers.hpp"
+#include "time_integration/recorder.hpp"
+#include "time_integration/stepper.hpp"
+#include "time_integration/step_control.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <string>
+#include <utility>
+
+namespace flexb::integ::detail {
+
+namespace {
+
+/// The Radau IIA tableau (s = 3), its square and the estimate's weights.
+struct Tableau {
+  std::array<double, 3> c{};
+  std::array<std::array<double, 3>, 3> a{};
+  std::array<std::array<double, 3>, 3> a2{};  // A²
+  std::array<double, 3> e{};                  // γ0 d_i
+  double gamma0 = 0.0;                        // the real eigenvalue of A
+
+  Tableau() {
+    const double s6 = std::sqrt(6.0);
+    c = {(4.0 - s6) / 10.0, (4.0 + s6) / 10.0, 1.0};
+    a = {{{(88.0 - 7.0 * s6) / 360.0, (296.0 - 169.0 * s6) / 1800.0, (-2.0 + 3.0 * s6) / 225.0},
+          {(296.0 + 169.0 * s6) / 1800.0, (88.0 + 7.0 * s6) / 360.0, (-2.0 - 3.0 * s6) / 225.0},
+          {(16.0 - s6) / 36.0, (16.0 + s6) / 36.0, 1.0 / 9.0}}};
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) {
+        a2[i][j] = a[i][0] * a[0][j] + a[i][1] * a[1][j] + a[i][2] * a[2][j];
+      }
+    }
+    // γ0 = 1/u1, u1 the real eigenvalue of A⁻¹ (RADAU5): γ0 = (6 + 81^{1/3} − 9^{1/3})/30.
+    gamma0 = (6.0 + std::cbrt(81.0) - std::cbrt(9.0)) / 30.0;
+    e = {-gamma0 * (13.0 + 7.0 * s6) / 3.0, gamma0 * (-13.0 + 7.0 * s6) / 3.0, -gamma0 / 3.0};
+  }
+};
+
+/// The rows [first, last] of column j within the half-bandwidth b of an n×n matrix.
+struct Rows {
+  la::Index first;
+  la::Index last;
+};
+Rows rows_of(const la::Index j, const la::Index n, const la::Index b) {
+  return {std::max<la::Index>(0, j - b), std::min<la::Index>(n - 1, j + b)};
+}
+
+/// y −= A x for A zero outside the half-bandwidth b.
+void subtract_product(const la::Matrix& a, const la::Vector& x, const la::Index b,
+                      la::Vector& y) {
+  const la::Index n = a.rows();
+  for (la::Index j = 0; j < n; ++j) {
+    const Rows r = rows_of(j, n, b);
+    const double xj = x(j);
+    for (la::Index i = r.first; i <= r.last; ++i) {
+      y(i) -= a(i, j) * xj;
+    }
+  }
+}
+
+/// One Radau IIA step and its error estimate; storage sized once.
+class RadauStep {
+public:
+  RadauStep(const dyn::SecondOrderSystem& system)
+      : system_(system), n_(system.n_dofs()),
+        b_(std::clamp<la::Index>(system.bandwidth(), 0, n_ - 1)),
+        b3_(std::min<la::Index>(3 * b_ + 2, 3 * n_ - 1)), lu3_(3 * n_), lu1_(n_),
+        g_(la::zeros(3 * n_, 3 * n_)), e_(la::zeros(n_, n_)), rhs3_(la::zeros(3 * n_)),
+        x3_(la::zeros(3 * n_)), ry_(la::zeros(n_)), rv_(la::zeros(n_)), rhs1_(la::zeros(n_)),
+        err_y_(la::zeros(n_)), err_v_(la::zeros(n_)) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      q_[i] = la::zeros(n_);
+      v_[i] = la::zeros(n_);
+      acc_[i] = la::zeros(n_);
+    }
+  }
+
+  /// out = the step of size h from s; err_y() its displacement error estimate.
+  StepResult step(const State& s, const double h, State& out) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      t_fail_ = s.t + tab_.c[i] * h;
+      const dyn::FormResult formed = system_.matrices(t_fail_, m_[i]);
+      if (!formed.formed()) {
+        failure_reason_ = formed.reason;
+        return StepResult::system_failure;
+      }
+    }
+    if (!assemble(s, h)) {
+      return StepResult::non_finite;
+    }
+    lu3_.factor(g_, b3_, b3_);
+    ++factorisations_;
+    if (lu3_.pivot_status() != la::Status::success) {
+      return StepResult::singular;
+    }
+    lu3_.solve(rhs3_, x3_);
+    stages(s, h);
+    out.t = s.t + h;
+    out.y = q_[2];
+    out.v = v_[2];
+    out.a = acc_[2];
+    if (!out.y.allFinite() || !out.v.allFinite() || !out.a.allFinite()) {
+      return StepResult::non_finite;
+    }
+    return estimate(s, h) ? StepResult::ok : StepResult::singular;
+  }
+
+  [[nodiscard]] const la::Vector& err_y() const { return err_y_; }
+  [[nodiscard]] long factorisations() const { return factorisations_; }
+  [[nodiscard]] const char* failure_reason() const { return failure_reason_; }
+  [[nodiscard]] double t_fail() const { return t_fail_; }
+
+private:
+  /// The 3n × 3n stage matrix (band only; zero elsewhere from the constructor) and its
+  /// right-hand side; false when an entry is not finite.
+  bool assemble(const State& s, const double h) {
+    double sum = 0.0;  // NaN or inf when an entry is
+    for (la::Index j = 0; j < n_; ++j) {
+      const Rows r = rows_of(j, n_, b_);
+      for (la::Index k = r.first; k <= r.last; ++k) {
+        for (std::size_t i = 0; i < 3; ++i) {
+          const double mk = m_[i].M(k, j);
+          const double ck = h * m_[i].C(k, j);
+          const double kk = h * h * m_[i].K(k, j);
+          for (std::size_t l = 0; l < 3; ++l) {
+            const double g = (i == l ? mk : 0.0) + tab_.a[i][l] * ck + tab_.a2[i][l] * kk;
+            g_(3 * k + static_cast<la::Index>(i), 3 * j + static_cast<la::Index>(l)) = g;
+            sum += g * 0.0;
+          }
+        }
+      }
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+      rv_ = m_[i].F;
+      subtract_product(m_[i].C, s.v, b_, rv_);
+      ry_ = s.y + (tab_.c[i] * h) * s.v;
+      subtract_product(m_[i].K, ry_, b_, rv_);
+      for (la::Index k = 0; k < n_; ++k) {
+        rhs3_(3 * k + static_cast<la::Index>(i)) = rv_(k);
+      }
+    }
+    return sum == 0.0 && rhs3_.allFinite();
+  }
+
+  /// The stage accelerations, velocities and displacements from the solution x3_.
+  void stages(const State& s, const double h) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (la::Index k = 0; k < n_; ++k) {
+        acc_[i](k) = x3_(3 * k + static_cast<la::Index>(i));
+      }
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+      v_[i] = s.v;
+      q_[i] = s.y + (tab_.c[i] * h) * s.v;
+      for (std::size_t l = 0; l < 3; ++l) {
+        v_[i] += (h * tab_.a[i][l]) * acc_[l];
+        q_[i] += (h * h * tab_.a2[i][l]) * acc_[l];
+      }
+    }
+  }
+
+  /// err = (I − g J)⁻¹ [g f(x_n) + Σ e_i Z_i] with J at t_{n+1} (file comment); false when
+  /// M + g C + g² K is singular.
+  bool estimate(const State& s, const double h) {
+    const double g = h * tab_.gamma0;
+    ry_ = g * s.v;
+    rv_ = g * s.a;
+    for (std::size_t i = 0; i < 3; ++i) {
+      ry_ += tab_.e[i] * (q_[i] - s.y);
+      rv_ += tab_.e[i] * (v_[i] - s.v);
+    }
+    const dyn::SystemMatrices& m = m_[2];
+    for (la::Index j = 0; j < n_; ++j) {
+      const Rows r = rows_of(j, n_, b_);
+      for (la::Index k = r.first; k <= r.last; ++k) {
+        e_(k, j) = m.M(k, j) + g * m.C(k, j) + g * g * m.K(k, j);
+      }
+    }
+    lu1_.factor(e_, b_, b_);
+    if (lu1_.pivot_status() != la::Status::success) {
+      return false;
+    }
+    rhs1_.setZero();
+    subtract_product(m.M, rv_, b_, rhs1_);
+    rhs1_ = -rhs1_;
+    err_v_ = g * ry_;
+    subtract_product(m.K, err_v_, b_, rhs1_);
+    lu1_.solve(rhs1_, err_v_);
+    err_y_ = ry_ + g * err_v_;
+    return true;
+  }
+
+  const dyn::SecondOrderSystem& system_;
+  Tableau tab_;
+  la::Index n_;
+  la::Index b_;   // the system's half-bandwidth
+  la::Index b3_;  // the stage matrix's
+  la::StepSolver lu3_;
+  la::StepSolver lu1_;
+  std::array<dyn::SystemMatrices, 3> m_;
+  la::Matrix g_;
+  la::Matrix e_;
+  la::Vector rhs3_;
+  la::Vector x3_;
+  std::array<la::Vector, 3> q_;
+  std::array<la::Vector, 3> v_;
+  std::array<la::Vector, 3> acc_;
+  la::Vector ry_;
+  la::Vector rv_;
+  la::Vector rhs1_;
+  la::Vector err_y_;
+  la::Vector err_v_;
+  long factorisations_ = 0;
+  double t_fail_ = 0.0;
+  const char* failure_reason_ = "";
+};
+
+/// The error rule of the run: accept when err ≤ τ = tol^{4/5}; next step h·clamp(0.9
+/// (τ/err)^{1/4}, 0.2, max_factor) after an acceptance (no increase right after a rejection),
+/// h·clamp(0.9 (τ/err)^{1/4}, 0.2, 0.9) after a rejection. The exponent 1/4: the estimate is
+/// O(h⁴) (the local error of the embedded order-3 solution). τ = tol^{4/5}: a step h with
+/// estimate τ ∝ h⁴ leaves the order-5 solution a global error ∝ h⁵ ∝ τ^{5/4} = tol, so the
+/// run's global error relative to S follows tol itself (measured 1–3 tol, docs/integrators.md),
+/// as RADAU5 maps its tolerance (there tol^{2/3}, for its local error) (Hairer & Wanner 1996,
+/// Sec. IV.8).
+class RadauControl {
+public:
+  RadauControl(const Options& o, const double dt_cap)
+      : adaptive_(o.control == StepControl::error), tol_(std::pow(o.tolerance, 0.8)),
+        growth_(o.max_factor), cap_(dt_cap), dt_(std::min(o.dt, dt_cap)) {}
+  [[nodiscard]] double proposed() const { return dt_; }
+  [[nodiscard]] bool adaptive() const { return adaptive_; }
+  /// The verdict on a trial of step h with relative estimate err (clipped: shortened to t_end).
+  Verdict judge(const double h, const double err, const bool clipped) {
+    Verdict v;
+    if (!adaptive_) {
+      return v;
+    }
+    const double fac = err > 0.0 ? 0.9 * std::sqrt(std::sqrt(tol_ / err)) : HUGE_VAL;
+    if (err > tol_) {
+      rejected_last_ = true;
+      dt_ = h * std::clamp(fac, 0.2, 0.9);
+      v.accepted = false;
+      return v;
+    }
+    if (!clipped) {
+      v.at_growth_limit = fac >= growth_;
+      double factor = std::clamp(fac, 0.2, growth_);
+      if (rejected_last_) {
+        factor = std::min(factor, 1.0);
+      }
+      dt_ = std::min(h * factor, cap_);
+    }
+    rejected_last_ = false;
+    return v;
+  }
+
+private:
+  bool adaptive_;
+  double tol_;
+  double growth_;
+  double cap_;
+  double dt_;
+  bool rejected_last_ = false;
+};
+
+/// The rows handed to the sink, as the Recorder hands them (interfaces/time_integration.md),
+/// a grid state inside a step being the quintic Hermite interpolant (quintic_interpolate).
+class RadauOutput {
+public:
+  RadauOutput(const Sink& sink, const Options& o, const la::Index n)
+      : sink_(sink), t0_(o.t_start), interval_(o.output_interval),
+        spacing_(o.max_rows > 0 ? (o.t_end - o.t_start) / static_cast<double>(o.max_rows) : 0.0),
+        at_{0.0, la::zeros(n), la::zeros(n), la::zeros(n)} {}
+  void start(const State& s) { emit(s, 0.0, 0.0, 0); }
+  void accepted(const State& before, const State& after, const double h, const double error,
+                const long steps, const bool at_end) {
+    if (interval_ <= 0.0) {
+      if (spacing_ <= 0.0 || at_end || after.t >= t0_ + static_cast<double>(next_k_) * spacing_) {
+        emit(after, h, error, steps);
+        if (spacing_ > 0.0) {
+          next_k_ = static_cast<long>(std::floor((after.t - t0_) / spacing_)) + 1;
+        }
+      }
+      return;
+    }
+    const double slack = 1e-9 * interval_;  // an output time this close to t_end is the end row
+    for (double t_k = t0_ + static_cast<double>(next_k_) * interval_;
+         t_k <= after.t && !(at_end && t_k > after.t - slack);
+         t_k = t0_ + static_cast<double>(++next_k_) * interval_) {
+      if (sink_) {
+        quintic_interpolate(before, after, t_k, at_);
+        emit(at_, h, error, steps);
+      }
+    }
+    if (at_end) {
+      emit(after, h, error, steps);
+    }
+  }
+  [[nodiscard]] long calls() const { return calls_; }
+
+private:
+  void emit(const State& s, const double h, const double error, const long steps) {
+    if (sink_) {
+      sink_(Sample{s, h, error, steps});
+      ++calls_;
+    }
+  }
+  const Sink& sink_;
+  double t0_;
+  double interval_;
+  double spacing_;
+  long next_k_ = 1;
+  long calls_ = 0;
+  State at_;
+};
+
+/// ‖K⁻¹F‖∞ of matrices m (the error rule's scale floor, as for the other methods); 0 without
+/// loading or with a singular K.
+double loading_deflection(const dyn::SystemMatrices& m) {
+  if (m.F.size() == 0 || m.F.cwiseAbs().maxCoeff() == 0.0 || !m.K.allFinite()) {
+    return 0.0;
+  }
+  const la::LuSolver lu(m.K);
+  const la::Vector y = lu.status() == la::Status::success ? lu.solve(m.F) : la::zeros(1);
+  return y.allFinite() ? y.cwiseAbs().maxCoeff() : 0.0;
+}
+
+/// One Radau IIA run: the state, the step, the rule, the output and the statistics.
+class RadauRun {
+public:
+  RadauRun(const dyn::SecondOrderSystem& system, const la::Vector& y0, const la::Vector& v0,
+           const Options& o, const Sink& sink)
+      : system_(system), o_(o), span_(o.t_end - o.t_start),
+        dt_floor_(o.dt_floor > 0.0 ? o.dt_floor : 1e-12 * span_), eps_t_(1e-12 * span_),
+        current_{o.t_start, y0, v0, la::zeros(system.n_dofs())},
+        trial_{o.t_start, la::zeros(system.n_dofs()), la::zeros(system.n_dofs()),
+               la::zeros(system.n_dofs())},
+        step_(system), control_(o, o.dt_max > 0.0 ? o.dt_max : span_),
+        output_(sink, o, system.n_dofs()), stats_(y0.cwiseAbs().maxCoeff()),
+        y0_norm_(y0.cwiseAbs().maxCoeff()), wall_start_(std::chrono::steady_clock::now()) {
+    summary_.t_reached = current_.t;
+    summary_.final_state = current_;
+  }
+
+  /// Ÿ(t_0) by Eq. (42), the first row and the error scale's floor; false on failure.
+  bool start() {
+    dyn::SystemMatrices initial;
+    const dyn::FormResult formed = system_.matrices(current_.t, initial);
+    if (!formed.formed()) {
+      return stop(Status::system_failure, "the system matrices at t = " +
+                                              format_value(current_.t) +
+                                              " s could not be formed: " + formed.reason);
+    }
+    if (!equilibrium_acceleration(initial, current_.y, current_.v, current_.a)) {
+      return stop(Status::singular_system, "the mass matrix at t = " + format_value(current_.t) +
+                                               " s is numerically singular (initial "
+                                               "accelerations, Eq. 42)");
+    }
+    summary_.final_state = current_;
+    output_.start(current_);
+    if (control_.adaptive()) {
+      dyn::SystemMatrices end;
+      const double at_end = system_.matrices(o_.t_end, end).formed() ? loading_deflection(end)
+                                                                      : 0.0;
+      stats_.floor_scale(std::max(loading_deflection(initial), at_end));
+    }
+    started_ = true;
+    return true;
+  }
+
+  /// Step attempts until t_end or a stop.
+  void advance() {
+    while (o_.t_end - current_.t > eps_t_) {
+      if (o_.stop_requested && o_.stop_requested()) {
+        stop(Status::interrupted, "interrupted at t = " + format_value(current_.t) + " s after " +
+                                      std::to_string(summary_.steps) + " steps");
+        return;
+      }
+      if (over_budget() || !attempt()) {
+        return;
+      }
+    }
+  }
+
+  Summary finish(const Observable& observable, const double observable_start,
+                 const std::clock_t cpu_start) {
+    if (started_) {
+      stats_.write(summary_);
+    }
+    summary_.sink_calls = output_.calls();
+    summary_.t_reached = current_.t;
+    summary_.factorisations = step_.factorisations();
+    summary_.observable_start = observable_start;
+    if (observable) {
+      summary_.observable_end = observable(current_);
+    }
+    summary_.final_state = current_;
+    summary_.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    return std::move(summary_);
+  }
+
+  [[nodiscard]] const State& current() const { return current_; }
+
+  /// Sets the status; returns false (for `return stop(...)` in a bool function).
+  bool stop(const Status status, std::string message) {
+    summary_.status = status;
+    summary_.message = std::move(message);
+    return false;
+  }
+
+private:
+  bool over_budget() {
+    const long attempts = summary_.steps + summary_.rejected;
+    if (attempts >= o_.max_steps) {
+      stop(Status::budget_exceeded, "the step budget max_steps = " + std::to_string(o_.max_steps) +
+                                        " was used up at t = " + format_value(current_.t) +
+                                        " s (of " + format_value(o_.t_end) + " s)");
+      return true;
+    }
+    if (o_.max_wall_seconds > 0.0 && attempts % 256 == 0) {
+      const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start_;
+      if (wall.count() > o_.max_wall_seconds) {
+        stop(Status::budget_exceeded,
+             "the wall-clock budget max_wall_seconds = " + format_value(o_.max_wall_seconds) +
+                 " s was used up at t = " + format_value(current_.t) + " s after " +
+                 std::to_string(summary_.steps) + " steps");
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// One step attempt; false when the run stops.
+  bool attempt() {
+    const double remaining = o_.t_end - current_.t;
+    double h = control_.proposed();
+    const bool clipped = h >= remaining - eps_t_;
+    if (clipped) {
+      h = remaining;
+    }
+    if (!stepped(step_.step(current_, h, trial_), h)) {
+      return false;
+    }
+    if (clipped) {
+      trial_.t = o_.t_end;
+    } else if (!control_.adaptive()) {
+      trial_.t = o_.t_start + static_cast<double>(summary_.steps + 1) * h;
+    }
+    if (!(trial_.t > current_.t)) {
+      return stop(Status::time_stalled, "the step dt = " + format_value(h) +
+                                            " s does not advance t = " +
+                                            format_value(current_.t) +
+                                            " s (dt is below the rounding unit of t there)");
+    }
+    const double y_norm = trial_.y.cwiseAbs().maxCoeff();
+    const double err = stats_.relative_error(step_.err_y().cwiseAbs().maxCoeff(), y_norm);
+    const Verdict verdict = control_.judge(h, err, clipped);
+    if (!verdict.accepted) {
+      ++summary_.rejected;
+      return !collapsed();
+    }
+    ++summary_.steps;
+    stats_.accept(h, clipped, verdict.at_growth_limit, err, y_norm);
+    const bool at_end = o_.t_end - trial_.t <= eps_t_;
+    output_.accepted(current_, trial_, h, err, summary_.steps, at_end);
+    std::swap(current_, trial_);
+    if (!at_end && grew_past_bound(y_norm)) {
+      return false;
+    }
+    return at_end || !control_.adaptive() || !collapsed();
+  }
+
+  bool grew_past_bound(const double y_norm) {
+    if (o_.max_growth <= 0.0 || !(y0_norm_ > 0.0) || y_norm <= o_.max_growth * y0_norm_) {
+      return false;
+    }
+    stop(Status::growth_bound_exceeded,
+         "the growth max|Y|/|Y(t_0)| = " + format_value(y_norm / y0_norm_) +
+             " passed the bound max_growth = " + format_value(o_.max_growth) + " at t = " +
+             format_value(current_.t) + " s");
+    return true;
+  }
+
+  bool stepped(const StepResult result, const double h) {
+    const std::string where =
+        " the step from t = " + format_value(current_.t) + " s with dt = " + format_value(h) + " s";
+    switch (result) {
+      case StepResult::ok: return true;
+      case StepResult::singular:
+        return stop(Status::singular_system,
+                    "the Radau IIA stage matrix (or M + g C + g^2 K of its error estimate) of" +
+                        where + " is numerically singular");
+      case StepResult::non_finite:
+        return stop(Status::non_finite, "a non-finite value appeared in" + where +
+                                            " (the matrices, the stage equations or the state)");
+      case StepResult::system_failure:
+        return stop(Status::system_failure, "the system matrices at t = " +
+                                                format_value(step_.t_fail()) + " s (a stage of" +
+                                                where + ") could not be formed: " +
+                                                step_.failure_reason());
+    }
+    return false;
+  }
+
+  /// True (with the status) when the rule's next step is below the floor.
+  bool collapsed() {
+    const double dt = control_.proposed();
+    if (dt >= dt_floor_) {
+      return false;
+    }
+    stop(Status::step_collapse, "the error-controlled Radau IIA step fell to " +
+                                    format_value(dt) + " s below the floor " +
+                                    format_value(dt_floor_) + " s at t = " +
+                                    format_value(current_.t) + " s");
+    return true;
+  }
+
+  const dyn::SecondOrderSystem& system_;
+  const Options& o_;
+  double span_;
+  double dt_floor_;
+  double eps_t_;
+  State current_;
+  State trial_;
+  RadauStep step_;
+  RadauControl control_;
+  RadauOutput output_;
+  StepStatistics stats_;
+  double y0_norm_;
+  std::chrono::steady_clock::time_point wall_start_;
+  bool started_ = false;
+  Summary summary_;
+};
+
+}  // namespace
+
+void quintic_interpolate(const State& before, const State& after, const double t, State& out) {
+  const double h = after.t - before.t;
+  const double th = h > 0.0 ? std::clamp((t - before.t) / h, 0.0, 1.0) : 1.0;
+  // The basis as polynomials in θ (coefficients of θ⁰ … θ⁵): values, Ẏ·h, Ÿ·h² at θ = 0, 1.
+  static constexpr std::array<std::array<double, 6>, 6> kBasis{{
+      {1.0, 0.0, 0.0, -10.0, 15.0, -6.0},  // Y_n
+      {0.0, 1.0, 0.0, -6.0, 8.0, -3.0},    // h Ẏ_n
+      {0.0, 0.0, 0.5, -1.5, 1.5, -0.5},    // h² Ÿ_n
+      {0.0, 0.0, 0.0, 10.0, -15.0, 6.0},   // Y_{n+1}
+      {0.0, 0.0, 0.0, -4.0, 7.0, -3.0},    // h Ẏ_{n+1}
+      {0.0, 0.0, 0.0, 0.5, -1.0, 0.5},     // h² Ÿ_{n+1}
+  }};
+  std::array<std::array<double, 3>, 6> w{};  // value, d/dθ, d²/dθ² of each basis polynomial
+  for (std::size_t k = 0; k < 6; ++k) {
+    const auto& c = kBasis[k];
+    w[k][0] = c[0] + th * (c[1] + th * (c[2] + th * (c[3] + th * (c[4] + th * c[5]))));
+    w[k][1] = c[1] + th * (2.0 * c[2] + th * (3.0 * c[3] + th * (4.0 * c[4] + th * 5.0 * c[5])));
+    w[k][2] = 2.0 * c[2] + th * (6.0 * c[3] + th * (12.0 * c[4] + th * 20.0 * c[5]));
+  }
+  const std::array<const la::Vector*, 6> y{&before.y, &before.v, &before.a,
+                                           &after.y,  &after.v,  &after.a};
+  const std::array<double, 6> scale{1.0, h, h * h, 1.0, h, h * h};
+  out.t = t;
+  out.y.setZero();
+  out.v.setZero();
+  out.a.setZero();
+  for (std::size_t k = 0; k < 6; ++k) {
+    out.y += (w[k][0] * scale[k]) * *y[k];
+    if (h > 0.0) {
+      out.v += (w[k][1] * scale[k] / h) * *y[k];
+      out.a += (w[k][2] * scale[k] / (h * h)) * *y[k];
+    }
+  }
+  if (!(h > 0.0)) {
+    out.v = after.v;
+    out.a = after.a;
+  }
+}
+
+}  // namespace flexb::integ::detail
+
+namespace flexb::integ::detail {
+
+Summary integrate_radau(const dyn::SecondOrderSystem& system, const la::Vector& y0,
+                        const la::Vector& v0, const Options& options, const Sink& sink,
+                        const Observable& observable) {
+  const std::clock_t cpu_start = std::clock();
+  RadauRun run(system, y0, v0, options, sink);
+  if (const double n = estimated_steps(options); n > static_cast<double>(options.max_steps)) {
+    run.stop(Status::budget_exceeded, "a constant step of " + format_value(options.dt) +
+                                          " s needs " + format_value(n) +
+                                          " steps, more than max_steps = " +
+                                          std::to_string(options.max_steps));
+    return run.finish({}, 0.0, cpu_start);
+  }
+  if (!run.start()) {
+    return run.finish({}, 0.0, cpu_start);
+  }
+  const double observable_start = observable ? observable(run.current()) : 0.0;
+  run.advance();
+  return run.finish(observable, observable_start, cpu_start);
+}
+
+}  // namespace flexb::integ::detail
