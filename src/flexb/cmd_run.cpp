@@ -92,8 +92,11 @@ const char* status_name(const integ::Status s) {
 
 integ::Options integration_options(const scene::Time& tm) {
   integ::Options o;
-  o.method = tm.method == scene::Method::newmark ? integ::Method::newmark
-                                                 : integ::Method::generalized_alpha;
+  switch (tm.method) {
+    case scene::Method::newmark: o.method = integ::Method::newmark; break;
+    case scene::Method::generalized_alpha: o.method = integ::Method::generalized_alpha; break;
+    case scene::Method::radau_iia: o.method = integ::Method::radau_iia; break;
+  }
   o.rho_infinity = tm.rho_inf;
   switch (tm.step) {
     case scene::StepControl::adaptive: o.control = integ::StepControl::jerk; break;

@@ -89,7 +89,7 @@ step = "adaptive"       # "adaptive" (default: the jerk rule, App. C) | "constan
 dt = 1.0e-6             # s, the initial (adaptive, error) or fixed (constant) step; default min(1e-6, end - start)
 jerk_critical = 1.0e-5  # J_cr of the jerk rule (default 1e-5)                  App. C, Eq. (48)
 output_interval = 0.01  # s, a history row every 0.01 s (default 0: every step, see max_rows)
-method = "newmark"      # "newmark" (default; alpha 1/4, delta 1/2) | "generalized-alpha"
+method = "newmark"      # "newmark" (default; alpha 1/4, delta 1/2) | "generalized-alpha" | "radau-iia" (step error|constant)
 # rho_inf = 0.8         # spectral radius at infinity, [0, 1] (generalized-alpha only; default 0.8)
 # tolerance = 1.0e-4    # relative local error per step (step = "error" only; default 1e-4)
 dt_floor = 0.0          # s, a smaller step is a step collapse (default 0: 1e-12 (end - start))

@@ -80,6 +80,11 @@ void read_time(TableReader& r, const toml::table& t) {
   only_with("rho_inf", tm.method == Method::generalized_alpha,
             R"(time.method = "generalized-alpha")");
   only_with("tolerance", tm.step == StepControl::error, R"(time.step = "error")");
+  if (tm.method == Method::radau_iia && tm.step == StepControl::adaptive) {
+    r.fail("time.method", *t.get("method"), R"("radau-iia")",
+           R"(time.step = "error" or "constant" with time.method = "radau-iia" (the jerk rule )"
+           R"("adaptive", the default of time.step, is Newmark's))");
+  }
   only_with("dt_floor", tm.step != StepControl::constant,
             R"(time.step is "adaptive" or "error" (a constant step has no floor))");
   tm.rho_inf = r.number_in(t, "time", "rho_inf", {0.0, 1.0, false, false, ""}, Time{}.rho_inf);

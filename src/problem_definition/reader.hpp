@@ -86,8 +86,9 @@ inline constexpr Names<InitialShape, 1> kShapes{{{{"similarity-1", InitialShape:
 inline constexpr Names<StepControl, 3> kSteps{{{{"adaptive", StepControl::adaptive},
                                                  {"constant", StepControl::constant},
                                                  {"error", StepControl::error}}}};
-inline constexpr Names<Method, 2> kMethods{
-    {{{"newmark", Method::newmark}, {"generalized-alpha", Method::generalized_alpha}}}};
+inline constexpr Names<Method, 3> kMethods{{{{"newmark", Method::newmark},
+                                              {"generalized-alpha", Method::generalized_alpha},
+                                              {"radau-iia", Method::radau_iia}}}};
 inline constexpr Names<Direction, 2> kDirections{
     {{{"extrusion", Direction::extrusion}, {"retraction", Direction::retraction}}}};
 inline constexpr Names<PipeSupports, 3> kPipeSupports{

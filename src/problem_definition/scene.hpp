@@ -207,7 +207,7 @@ struct Initial {
 /// control with step rejection ("error", key added to the original ones).
 enum class StepControl { adaptive, constant, error };
 /// time.method (key added to the original ones): Newmark (1/4, 1/2) or generalised-α.
-enum class Method { newmark, generalized_alpha };
+enum class Method { newmark, generalized_alpha, radau_iia };
 
 struct Time {
   double start = 0.0;            ///< s (key added to the original ones; required > 0 for parabolic)

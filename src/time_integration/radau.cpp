@@ -245,14 +245,20 @@ private:
   const char* failure_reason_ = "";
 };
 
-/// The error rule of the run: accept when err ≤ τ = tol^{4/5}; next step h·clamp(0.9
-/// (τ/err)^{1/4}, 0.2, max_factor) after an acceptance (no increase right after a rejection),
-/// h·clamp(0.9 (τ/err)^{1/4}, 0.2, 0.9) after a rejection. The exponent 1/4: the estimate is
-/// O(h⁴) (the local error of the embedded order-3 solution). τ = tol^{4/5}: a step h with
-/// estimate τ ∝ h⁴ leaves the order-5 solution a global error ∝ h⁵ ∝ τ^{5/4} = tol, so the
-/// run's global error relative to S follows tol itself (measured 1–3 tol, docs/integrators.md),
-/// as RADAU5 maps its tolerance (there tol^{2/3}, for its local error) (Hairer & Wanner 1996,
-/// Sec. IV.8).
+/// The error rule of the run (RADAU5's, Hairer & Wanner 1996, Sec. IV.8, with Gustafsson's
+/// predictive controller): with the normalised estimate q = err/τ, τ = tol^{4/5}, a trial is
+/// accepted when q ≤ 1; the next step is h/quot, quot = clamp(q^{1/4}/0.7, 1/max_factor, 5)
+/// (so h grows by at most max_factor and shrinks by at most 5), after an acceptance that
+/// follows another one quot = max(quot, clamp((h_prev/h)(q²/q_prev)^{1/4}/0.7, …)) (the
+/// predictive step: it anticipates a growing estimate and spares rejections), and no increase
+/// right after a rejection. The exponent 1/4: the estimate is O(h⁴) (the local error of the
+/// embedded order-3 solution). τ = tol^{4/5}: a step h with estimate τ ∝ h⁴ leaves the order-5
+/// solution a global error ∝ h⁵ ∝ τ^{5/4} = tol, so the run's global error relative to S
+/// follows tol itself (docs/integrators.md), as RADAU5 maps its tolerance (there tol^{2/3},
+/// which makes its local error ∝ tol). The safety factor 0.7 (RADAU5: 0.9): the estimate of an
+/// oscillating solution varies with the phase of the step by a factor ~5 at equal h, and 0.9
+/// rejected one attempt in 7 on Yuh–Young's test case 1; 0.7 rejects one in 30 and, at equal
+/// error, takes 12 % less CPU (bench_integration, BM_RadauTestCase1).
 class RadauControl {
 public:
   RadauControl(const Options& o, const double dt_cap)
@@ -266,20 +272,33 @@ public:
     if (!adaptive_) {
       return v;
     }
-    const double fac = err > 0.0 ? 0.9 * std::sqrt(std::sqrt(tol_ / err)) : HUGE_VAL;
-    if (err > tol_) {
+    constexpr double kSafety = 0.7;
+    constexpr double kMaxShrink = 5.0;
+    const double q = err / tol_;
+    const double quot_min = 1.0 / growth_;
+    double quot = std::clamp(std::sqrt(std::sqrt(q)) / kSafety, quot_min, kMaxShrink);
+    if (q > 1.0) {
       rejected_last_ = true;
-      dt_ = h * std::clamp(fac, 0.2, 0.9);
+      have_previous_ = false;
+      dt_ = h / std::max(quot, 1.0 / kSafety);
       v.accepted = false;
       return v;
     }
+    if (have_previous_) {
+      const double predictive =
+          (h_prev_ / h) * std::sqrt(std::sqrt(q * q / q_prev_)) / kSafety;
+      quot = std::max(quot, std::clamp(predictive, quot_min, kMaxShrink));
+    }
     if (!clipped) {
-      v.at_growth_limit = fac >= growth_;
-      double factor = std::clamp(fac, 0.2, growth_);
+      v.at_growth_limit = quot <= quot_min;
+      double next = h / quot;
       if (rejected_last_) {
-        factor = std::min(factor, 1.0);
+        next = std::min(next, h);
       }
-      dt_ = std::min(h * factor, cap_);
+      dt_ = std::min(next, cap_);
+      h_prev_ = h;
+      q_prev_ = std::max(1e-2, q);
+      have_previous_ = true;
     }
     rejected_last_ = false;
     return v;
@@ -292,6 +311,9 @@ private:
   double cap_;
   double dt_;
   bool rejected_last_ = false;
+  bool have_previous_ = false;  // an accepted step before this one (the predictive controller)
+  double h_prev_ = 0.0;
+  double q_prev_ = 1.0;
 };
 
 /// The rows handed to the sink, as the Recorder hands them (interfaces/time_integration.md),
