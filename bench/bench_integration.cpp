@@ -187,7 +187,8 @@ void error_controlled_case_1(benchmark::State& state, const integ::Method method
   state.counters["reference_error_m"] = ref.error;
 }
 
-// Radau IIA (order 5) with its own error estimate on test case 1, tolerances 1e-5 … 1e-9.
+// Radau IIA (order 5) with its own error estimate on test case 1, tolerances 1e-2 … 1e-9: the
+// tip errors 1e-4 … 1e-9 m (R-INT-22, NFR-INT-20).
 void BM_RadauTestCase1(benchmark::State& state) {
   error_controlled_case_1(state, integ::Method::radau_iia);
 }
@@ -211,7 +212,7 @@ BENCHMARK(BM_NewmarkStepElements)->Arg(16)->Arg(64)->Arg(256);
 BENCHMARK(BM_YuhYoungTestCase1)->Unit(benchmark::kMillisecond);
 // @req NFR-INT-2
 BENCHMARK(BM_ErrorVsJerkStepRatio)->Unit(benchmark::kMillisecond)->Iterations(1);
-// @req R-INT-23
-BENCHMARK(BM_RadauTestCase1)->DenseRange(5, 9)->Unit(benchmark::kMillisecond);
-// @req R-INT-23
+// @req NFR-INT-20
+BENCHMARK(BM_RadauTestCase1)->DenseRange(2, 9)->Unit(benchmark::kMillisecond);
+// @req NFR-INT-20
 BENCHMARK(BM_NewmarkErrorTestCase1)->DenseRange(5, 9)->Unit(benchmark::kMillisecond);

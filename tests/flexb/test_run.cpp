@@ -594,6 +594,29 @@ TEST(FlexbRun, TimeKeysOfTheIntegrator) {
   refused("dt_floor = 1e-6\n", "time.dt_floor", 10);  // not below dt = 1e-6
 }
 
+// @req R-INT-20
+// time.method = "radau-iia" reads (with step = "error" or "constant"), is written back by the
+// resolved TOML, and the default step = "adaptive" (the jerk rule, Newmark's) is refused with it,
+// naming time.method at its line.
+TEST(FlexbRun, TimeMethodRadauIIA) {
+  namespace sc = flexb::scene;
+  const std::string base =
+      "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n[axial]\nprofile = \"polynomial\"\nL0 = "
+      "1.0\n[time]\nend = 1.0\n";
+  const sc::Scene e = sc::read_scene(
+      base + "step = \"error\"\ntolerance = 1e-8\nmethod = \"radau-iia\"\n", "radau.toml");
+  EXPECT_EQ(e.time->method, sc::Method::radau_iia);
+  EXPECT_EQ(sc::read_scene(sc::resolved_toml(e), "back.toml").time->method, sc::Method::radau_iia);
+  EXPECT_STREQ(sc::to_string(sc::Method::radau_iia), "radau-iia");
+  try {
+    (void)sc::read_scene(base + "method = \"radau-iia\"\n", "bad.toml");
+    ADD_FAILURE() << "radau-iia with the jerk rule accepted";
+  } catch (const sc::SceneError& err) {
+    EXPECT_EQ(err.key(), "time.method") << err.what();
+    EXPECT_EQ(err.line(), 10) << err.what();
+  }
+}
+
 // @req R-CLI-11 R-CLI-8
 // A run with the error-controlled step and generalised-α: the summary names both, and every
 // accepted step's estimate is within the tolerance (the control rejects the others).
