@@ -26,12 +26,12 @@
 #include "contracts/contracts.hpp"
 #include "linear_solvers/linear_solvers.hpp"
 #include "time_integration/recorder.hpp"
+#include "time_integration/run_core.hpp"
 #include "time_integration/stepper.hpp"
 #include "time_integration/step_control.hpp"
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <string>
@@ -73,19 +73,6 @@ struct Rows {
 };
 Rows rows_of(const la::Index j, const la::Index n, const la::Index b) {
   return {std::max<la::Index>(0, j - b), std::min<la::Index>(n - 1, j + b)};
-}
-
-/// y −= A x for A zero outside the half-bandwidth b.
-void subtract_product(const la::Matrix& a, const la::Vector& x, const la::Index b,
-                      la::Vector& y) {
-  const la::Index n = a.rows();
-  for (la::Index j = 0; j < n; ++j) {
-    const Rows r = rows_of(j, n, b);
-    const double xj = x(j);
-    for (la::Index i = r.first; i <= r.last; ++i) {
-      y(i) -= a(i, j) * xj;
-    }
-  }
 }
 
 /// One Radau IIA step and its error estimate; storage sized once.
@@ -162,9 +149,9 @@ private:
     }
     for (std::size_t i = 0; i < 3; ++i) {
       rv_ = m_[i].F;
-      subtract_product(m_[i].C, s.v, b_, rv_);
+      rv_.noalias() -= m_[i].C * s.v;
       ry_ = s.y + (tab_.c[i] * h) * s.v;
-      subtract_product(m_[i].K, ry_, b_, rv_);
+      rv_.noalias() -= m_[i].K * ry_;
       for (la::Index k = 0; k < n_; ++k) {
         rhs3_(3 * k + static_cast<la::Index>(i)) = rv_(k);
       }
@@ -210,11 +197,8 @@ private:
     if (lu1_.pivot_status() != la::Status::success) {
       return false;
     }
-    rhs1_.setZero();
-    subtract_product(m.M, rv_, b_, rhs1_);
-    rhs1_ = -rhs1_;
-    err_v_ = g * ry_;
-    subtract_product(m.K, err_v_, b_, rhs1_);
+    rhs1_.noalias() = m.M * rv_;
+    rhs1_.noalias() -= g * (m.K * ry_);
     lu1_.solve(rhs1_, err_v_);
     err_y_ = ry_ + g * err_v_;
     return true;
@@ -316,175 +300,81 @@ private:
   double q_prev_ = 1.0;
 };
 
-/// The rows handed to the sink, as the Recorder hands them (interfaces/time_integration.md),
-/// a grid state inside a step being the quintic Hermite interpolant (quintic_interpolate).
+/// The rows handed to the sink: as the Recorder hands them (interfaces/time_integration.md), and
+/// with an output interval a grid state inside a step is the quintic Hermite interpolant
+/// (quintic_interpolate) instead of the Recorder's cubic one, which would double the run's
+/// error on a 1 ms grid (measured on test case 1: 5.9e-7 against 3.3e-7 m at tol = 1e-5).
 class RadauOutput {
 public:
-  RadauOutput(const Sink& sink, const Options& o, const la::Index n)
-      : sink_(sink), t0_(o.t_start), interval_(o.output_interval),
-        spacing_(o.max_rows > 0 ? (o.t_end - o.t_start) / static_cast<double>(o.max_rows) : 0.0),
-        at_{0.0, la::zeros(n), la::zeros(n), la::zeros(n)} {}
-  void start(const State& s) { emit(s, 0.0, 0.0, 0); }
+  RadauOutput(const Sink& sink, const Options& o, const dyn::SecondOrderSystem& system)
+      : sink_(sink), recorder_(sink, o, system), t0_(o.t_start), interval_(o.output_interval),
+        at_{0.0, la::zeros(system.n_dofs()), la::zeros(system.n_dofs()),
+            la::zeros(system.n_dofs())} {}
+  void start(const State& s) { recorder_.start(s); }
   void accepted(const State& before, const State& after, const double h, const double error,
                 const long steps, const bool at_end) {
-    if (interval_ <= 0.0) {
-      if (spacing_ <= 0.0 || at_end || after.t >= t0_ + static_cast<double>(next_k_) * spacing_) {
-        emit(after, h, error, steps);
-        if (spacing_ > 0.0) {
-          next_k_ = static_cast<long>(std::floor((after.t - t0_) / spacing_)) + 1;
-        }
-      }
+    if (interval_ <= 0.0 || !sink_) {
+      recorder_.accepted(before, after, h, error, steps, at_end);
       return;
     }
     const double slack = 1e-9 * interval_;  // an output time this close to t_end is the end row
     for (double t_k = t0_ + static_cast<double>(next_k_) * interval_;
          t_k <= after.t && !(at_end && t_k > after.t - slack);
          t_k = t0_ + static_cast<double>(++next_k_) * interval_) {
-      if (sink_) {
-        quintic_interpolate(before, after, t_k, at_);
-        emit(at_, h, error, steps);
-      }
+      quintic_interpolate(before, after, t_k, at_);
+      emit(at_, h, error, steps);
     }
     if (at_end) {
       emit(after, h, error, steps);
     }
   }
-  [[nodiscard]] long calls() const { return calls_; }
+  [[nodiscard]] long calls() const { return recorder_.calls() + calls_; }
 
 private:
   void emit(const State& s, const double h, const double error, const long steps) {
-    if (sink_) {
-      sink_(Sample{s, h, error, steps});
-      ++calls_;
-    }
+    sink_(Sample{s, h, error, steps});
+    ++calls_;
   }
   const Sink& sink_;
+  Recorder recorder_;  // the first row, and every row without an output interval
   double t0_;
   double interval_;
-  double spacing_;
   long next_k_ = 1;
   long calls_ = 0;
   State at_;
 };
 
-/// ‖K⁻¹F‖∞ of matrices m (the error rule's scale floor, as for the other methods); 0 without
-/// loading or with a singular K.
-double loading_deflection(const dyn::SystemMatrices& m) {
-  if (m.F.size() == 0 || m.F.cwiseAbs().maxCoeff() == 0.0 || !m.K.allFinite()) {
-    return 0.0;
-  }
-  const la::LuSolver lu(m.K);
-  const la::Vector y = lu.status() == la::Status::success ? lu.solve(m.F) : la::zeros(1);
-  return y.allFinite() ? y.cwiseAbs().maxCoeff() : 0.0;
-}
-
-/// One Radau IIA run: the state, the step, the rule, the output and the statistics.
-class RadauRun {
+/// One Radau IIA run: the step, the rule and the rows on the shared state (RunCore).
+class RadauRun final : public RunCore {
 public:
   RadauRun(const dyn::SecondOrderSystem& system, const la::Vector& y0, const la::Vector& v0,
            const Options& o, const Sink& sink)
-      : system_(system), o_(o), span_(o.t_end - o.t_start),
-        dt_floor_(o.dt_floor > 0.0 ? o.dt_floor : 1e-12 * span_), eps_t_(1e-12 * span_),
-        current_{o.t_start, y0, v0, la::zeros(system.n_dofs())},
-        trial_{o.t_start, la::zeros(system.n_dofs()), la::zeros(system.n_dofs()),
-               la::zeros(system.n_dofs())},
-        step_(system), control_(o, o.dt_max > 0.0 ? o.dt_max : span_),
-        output_(sink, o, system.n_dofs()), stats_(y0.cwiseAbs().maxCoeff()),
-        y0_norm_(y0.cwiseAbs().maxCoeff()), wall_start_(std::chrono::steady_clock::now()) {
-    summary_.t_reached = current_.t;
-    summary_.final_state = current_;
-  }
+      : RunCore(system, y0, v0, o), step_(system),
+        control_(o, o.dt_max > 0.0 ? o.dt_max : span_), output_(sink, o, system) {}
 
   /// Ÿ(t_0) by Eq. (42), the first row and the error scale's floor; false on failure.
   bool start() {
     dyn::SystemMatrices initial;
-    const dyn::FormResult formed = system_.matrices(current_.t, initial);
-    if (!formed.formed()) {
-      return stop(Status::system_failure, "the system matrices at t = " +
-                                              format_value(current_.t) +
-                                              " s could not be formed: " + formed.reason);
+    if (!initial_state(initial)) {
+      return false;
     }
-    if (!equilibrium_acceleration(initial, current_.y, current_.v, current_.a)) {
-      return stop(Status::singular_system, "the mass matrix at t = " + format_value(current_.t) +
-                                               " s is numerically singular (initial "
-                                               "accelerations, Eq. 42)");
-    }
-    summary_.final_state = current_;
     output_.start(current_);
     if (control_.adaptive()) {
-      dyn::SystemMatrices end;
-      const double at_end = system_.matrices(o_.t_end, end).formed() ? loading_deflection(end)
-                                                                      : 0.0;
-      stats_.floor_scale(std::max(loading_deflection(initial), at_end));
+      floor_scale(initial);
     }
     started_ = true;
     return true;
   }
 
-  /// Step attempts until t_end or a stop.
-  void advance() {
-    while (o_.t_end - current_.t > eps_t_) {
-      if (o_.stop_requested && o_.stop_requested()) {
-        stop(Status::interrupted, "interrupted at t = " + format_value(current_.t) + " s after " +
-                                      std::to_string(summary_.steps) + " steps");
-        return;
-      }
-      if (over_budget() || !attempt()) {
-        return;
-      }
-    }
-  }
-
   Summary finish(const Observable& observable, const double observable_start,
                  const std::clock_t cpu_start) {
-    if (started_) {
-      stats_.write(summary_);
-    }
-    summary_.sink_calls = output_.calls();
-    summary_.t_reached = current_.t;
-    summary_.factorisations = step_.factorisations();
-    summary_.observable_start = observable_start;
-    if (observable) {
-      summary_.observable_end = observable(current_);
-    }
-    summary_.final_state = current_;
-    summary_.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    return std::move(summary_);
-  }
-
-  [[nodiscard]] const State& current() const { return current_; }
-
-  /// Sets the status; returns false (for `return stop(...)` in a bool function).
-  bool stop(const Status status, std::string message) {
-    summary_.status = status;
-    summary_.message = std::move(message);
-    return false;
+    return RunCore::finish(observable, observable_start, cpu_start, started_, output_.calls(),
+                           step_.factorisations());
   }
 
 private:
-  bool over_budget() {
-    const long attempts = summary_.steps + summary_.rejected;
-    if (attempts >= o_.max_steps) {
-      stop(Status::budget_exceeded, "the step budget max_steps = " + std::to_string(o_.max_steps) +
-                                        " was used up at t = " + format_value(current_.t) +
-                                        " s (of " + format_value(o_.t_end) + " s)");
-      return true;
-    }
-    if (o_.max_wall_seconds > 0.0 && attempts % 256 == 0) {
-      const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start_;
-      if (wall.count() > o_.max_wall_seconds) {
-        stop(Status::budget_exceeded,
-             "the wall-clock budget max_wall_seconds = " + format_value(o_.max_wall_seconds) +
-                 " s was used up at t = " + format_value(current_.t) + " s after " +
-                 std::to_string(summary_.steps) + " steps");
-        return true;
-      }
-    }
-    return false;
-  }
-
   /// One step attempt; false when the run stops.
-  bool attempt() {
+  bool attempt() override {
     const double remaining = o_.t_end - current_.t;
     double h = control_.proposed();
     const bool clipped = h >= remaining - eps_t_;
@@ -499,18 +389,15 @@ private:
     } else if (!control_.adaptive()) {
       trial_.t = o_.t_start + static_cast<double>(summary_.steps + 1) * h;
     }
-    if (!(trial_.t > current_.t)) {
-      return stop(Status::time_stalled, "the step dt = " + format_value(h) +
-                                            " s does not advance t = " +
-                                            format_value(current_.t) +
-                                            " s (dt is below the rounding unit of t there)");
+    if (stalled(h)) {
+      return false;
     }
     const double y_norm = trial_.y.cwiseAbs().maxCoeff();
     const double err = stats_.relative_error(step_.err_y().cwiseAbs().maxCoeff(), y_norm);
     const Verdict verdict = control_.judge(h, err, clipped);
     if (!verdict.accepted) {
       ++summary_.rejected;
-      return !collapsed();
+      return !collapsed(control_.proposed(), kRule);
     }
     ++summary_.steps;
     stats_.accept(h, clipped, verdict.at_growth_limit, err, y_norm);
@@ -520,18 +407,7 @@ private:
     if (!at_end && grew_past_bound(y_norm)) {
       return false;
     }
-    return at_end || !control_.adaptive() || !collapsed();
-  }
-
-  bool grew_past_bound(const double y_norm) {
-    if (o_.max_growth <= 0.0 || !(y0_norm_ > 0.0) || y_norm <= o_.max_growth * y0_norm_) {
-      return false;
-    }
-    stop(Status::growth_bound_exceeded,
-         "the growth max|Y|/|Y(t_0)| = " + format_value(y_norm / y0_norm_) +
-             " passed the bound max_growth = " + format_value(o_.max_growth) + " at t = " +
-             format_value(current_.t) + " s");
-    return true;
+    return at_end || !control_.adaptive() || !collapsed(control_.proposed(), kRule);
   }
 
   bool stepped(const StepResult result, const double h) {
@@ -555,34 +431,11 @@ private:
     return false;
   }
 
-  /// True (with the status) when the rule's next step is below the floor.
-  bool collapsed() {
-    const double dt = control_.proposed();
-    if (dt >= dt_floor_) {
-      return false;
-    }
-    stop(Status::step_collapse, "the error-controlled Radau IIA step fell to " +
-                                    format_value(dt) + " s below the floor " +
-                                    format_value(dt_floor_) + " s at t = " +
-                                    format_value(current_.t) + " s");
-    return true;
-  }
-
-  const dyn::SecondOrderSystem& system_;
-  const Options& o_;
-  double span_;
-  double dt_floor_;
-  double eps_t_;
-  State current_;
-  State trial_;
+  static constexpr std::string_view kRule = "error-controlled Radau IIA";
   RadauStep step_;
   RadauControl control_;
   RadauOutput output_;
-  StepStatistics stats_;
-  double y0_norm_;
-  std::chrono::steady_clock::time_point wall_start_;
   bool started_ = false;
-  Summary summary_;
 };
 
 }  // namespace

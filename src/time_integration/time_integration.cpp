@@ -7,12 +7,12 @@
 #include "linear_solvers/linear_solvers.hpp"
 #include "time_integration/radau.hpp"
 #include "time_integration/recorder.hpp"
+#include "time_integration/run_core.hpp"
 #include "time_integration/step_control.hpp"
 #include "time_integration/stepper.hpp"
 
 #include <cmath>
 #include <algorithm>
-#include <chrono>
 #include <ctime>
 #include <memory>
 #include <string>
@@ -102,13 +102,9 @@ using detail::Recorder;
 using detail::StepController;
 using detail::Stepper;
 using detail::StepResult;
-using detail::StepStatistics;
 using detail::Trial;
 using detail::Verdict;
 
-double cpu_since(const std::clock_t start) {
-  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
-}
 
 void check_initial_state(const dyn::SecondOrderSystem& system, const la::Vector& y0,
                          const la::Vector& v0) {
@@ -122,42 +118,22 @@ void check_initial_state(const dyn::SecondOrderSystem& system, const la::Vector&
   require(v0.allFinite(), where, "v0", NAN, "finite entries");
 }
 
-/// One run of integrate: the state, the step, the rule, the recorder and the statistics.
-class Run {
+/// One run of integrate: the step, the rule and the recorder on the shared state (RunCore).
+class Run final : public detail::RunCore {
 public:
   Run(const dyn::SecondOrderSystem& system, const la::Vector& y0, const la::Vector& v0,
       const Options& options, const Sink& sink)
-      : system_(system), o_(options), span_(options.t_end - options.t_start),
-        dt_floor_(options.dt_floor > 0.0 ? options.dt_floor : 1e-12 * span_),
-        eps_t_(1e-12 * span_),
-        current_{options.t_start, y0, v0, la::zeros(system.n_dofs())},
-        trial_{options.t_start, la::zeros(system.n_dofs()), la::zeros(system.n_dofs()),
-               la::zeros(system.n_dofs())},
-        recorder_(sink, options, system), stats_(y0.cwiseAbs().maxCoeff()),
-        y0_norm_(y0.cwiseAbs().maxCoeff()), wall_start_(std::chrono::steady_clock::now()) {
-    summary_.t_reached = current_.t;
-    summary_.final_state = current_;
-  }
+      : RunCore(system, y0, v0, options), recorder_(sink, options, system) {}
 
   /// Ÿ(t_0) by Eq. (42), the first row and the stepper; false (with the status) on failure.
   bool start() {
     dyn::SystemMatrices initial;
-    const dyn::FormResult formed = system_.matrices(current_.t, initial);
-    if (!formed.formed()) {
-      stop(Status::system_failure, "the system matrices at t = " + format_value(current_.t) +
-                                       " s could not be formed: " + formed.reason);
+    if (!initial_state(initial)) {
       return false;
     }
-    if (!equilibrium_acceleration(initial, current_.y, current_.v, current_.a)) {
-      stop(Status::singular_system, "the mass matrix at t = " + format_value(current_.t) +
-                                        " s is numerically singular (initial accelerations, "
-                                        "Eq. 42)");
-      return false;
-    }
-    summary_.final_state = current_;
     recorder_.start(current_);
     if (o_.control == StepControl::error) {  // only the error rule uses the scale S
-      stats_.floor_scale(std::max(static_deflection(initial), static_deflection_at(o_.t_end)));
+      floor_scale(initial);
     }
     stepper_ = std::make_unique<Stepper>(std::move(initial), system_, detail::family(o_));
     const double dt_cap = o_.dt_max > 0.0 ? o_.dt_max : span_;
@@ -167,63 +143,12 @@ public:
     return true;
   }
 
-  /// ‖K⁻¹F‖∞ of matrices m: the static deflection of the loading (transverse loads, fields, the
-  /// rotating frame's loads); 0 without loading or with a singular K. The error rule measures
-  /// its estimate against S = max(the largest ‖Y‖∞ so far, this scale at t_0 and t_end): a load
-  /// applied suddenly to a beam at rest moves it by about its static deflection, while ‖Y‖∞ is
-  /// O(Δt²) after the first step; measured against that alone, the first step's relative error
-  /// ~ Δt·|M⁻¹C Ÿ_0|/|Ÿ_0| (the top modes' damping) drove Δt to 1e-11 s at t_0.
-  static double static_deflection(const dyn::SystemMatrices& m) {
-    if (m.F.size() == 0 || m.F.cwiseAbs().maxCoeff() == 0.0 || !m.K.allFinite()) {
-      return 0.0;
-    }
-    const la::LuSolver lu(m.K);
-    if (lu.status() != la::Status::success) {
-      return 0.0;
-    }
-    const la::Vector y = lu.solve(m.F);
-    return y.allFinite() ? y.cwiseAbs().maxCoeff() : 0.0;
-  }
-
-  /// static_deflection at time t (0 when the matrices cannot be formed there).
-  [[nodiscard]] double static_deflection_at(const double t) const {
-    dyn::SystemMatrices m;
-    return system_.matrices(t, m).formed() ? static_deflection(m) : 0.0;
-  }
-
-  /// Step attempts until t_end or a stop.
-  void advance() {
-    while (o_.t_end - current_.t > eps_t_) {
-      if (o_.stop_requested && o_.stop_requested()) {
-        stop(Status::interrupted, "interrupted at t = " + format_value(current_.t) + " s after " +
-                                      std::to_string(summary_.steps) + " steps");
-        return;
-      }
-      if (over_budget() || !attempt()) {
-        return;
-      }
-    }
-  }
-
   /// The summary, with the observable at the end.
   Summary finish(const Observable& observable, const double observable_start,
                  const std::clock_t cpu_start) {
-    if (stepper_) {  // started: otherwise the Summary's defaults stand
-      stats_.write(summary_);
-    }
-    summary_.sink_calls = recorder_.calls();
-    summary_.t_reached = current_.t;
-    summary_.factorisations = stepper_ ? stepper_->factorisations() : 0;
-    summary_.observable_start = observable_start;
-    if (observable) {
-      summary_.observable_end = observable(current_);
-    }
-    summary_.final_state = current_;
-    summary_.cpu_seconds = cpu_since(cpu_start);
-    return std::move(summary_);
+    return RunCore::finish(observable, observable_start, cpu_start, stepper_ != nullptr,
+                           recorder_.calls(), stepper_ ? stepper_->factorisations() : 0);
   }
-
-  [[nodiscard]] const State& current() const { return current_; }
 
   /// The summary of a run refused before its first step.
   Summary refuse(const Status status, std::string message, const std::clock_t cpu_start) {
@@ -232,42 +157,6 @@ public:
   }
 
 private:
-  /// True (with the status) when max_steps attempts were made or the wall-clock budget is
-  /// used up (the clock read every 256 attempts).
-  bool over_budget() {
-    const long attempts = summary_.steps + summary_.rejected;
-    if (attempts >= o_.max_steps) {
-      stop(Status::budget_exceeded, "the step budget max_steps = " + std::to_string(o_.max_steps) +
-                                        " was used up at t = " + format_value(current_.t) +
-                                        " s (of " + format_value(o_.t_end) + " s)");
-      return true;
-    }
-    if (o_.max_wall_seconds > 0.0 && attempts % 256 == 0) {
-      const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start_;
-      if (wall.count() > o_.max_wall_seconds) {
-        stop(Status::budget_exceeded,
-             "the wall-clock budget max_wall_seconds = " + format_value(o_.max_wall_seconds) +
-                 " s was used up at t = " + format_value(current_.t) + " s (of " +
-                 format_value(o_.t_end) + " s) after " + std::to_string(summary_.steps) +
-                 " steps");
-        return true;
-      }
-    }
-    return false;
-  }
-
-  /// True (with the status) when the accepted state's growth passed max_growth.
-  bool grew_past_bound(const double y_norm) {
-    if (o_.max_growth <= 0.0 || !(y0_norm_ > 0.0) || y_norm <= o_.max_growth * y0_norm_) {
-      return false;
-    }
-    stop(Status::growth_bound_exceeded,
-         "the growth max|Y|/|Y(t_0)| = " + format_value(y_norm / y0_norm_) +
-             " passed the bound max_growth = " + format_value(o_.max_growth) + " at t = " +
-             format_value(current_.t) + " s");
-    return true;
-  }
-
   /// True (with the status unresolved_step) when an accepted step of a rule that chose Δt does
   /// not resolve the motion, by either of two measures of the step against the state itself
   /// (Q = vᵀMv + |yᵀK_eq y|, Stepper::energy_measure, with the step's matrices):
@@ -311,13 +200,8 @@ private:
     return true;
   }
 
-  void stop(const Status status, std::string message) {
-    summary_.status = status;
-    summary_.message = std::move(message);
-  }
-
   /// One step attempt; false when the run stops.
-  bool attempt() {
+  bool attempt() override {
     const double remaining = o_.t_end - current_.t;
     double h = controller_->proposed();
     const bool clipped = h >= remaining - eps_t_;
@@ -334,10 +218,7 @@ private:
     } else if (!controller_->adaptive()) {
       trial_.t = o_.t_start + static_cast<double>(summary_.steps + 1) * h;
     }
-    if (!(trial_.t > current_.t)) {
-      stop(Status::time_stalled, "the step dt = " + format_value(h) + " s does not advance t = " +
-                                     format_value(current_.t) +
-                                     " s (dt is below the rounding unit of t there)");
+    if (stalled(h)) {
       return false;
     }
     // Zienkiewicz–Xie: e = (β − 1/6) Δt² (Ÿ_{n+1} − Ÿ_n), relative to S.
@@ -347,7 +228,7 @@ private:
     const Verdict verdict = controller_->judge(Trial{current_, trial_, h, err, clipped});
     if (!verdict.accepted) {
       ++summary_.rejected;
-      return !collapsed("error-controlled");
+      return !collapsed(controller_->proposed(), "error-controlled");
     }
     if (controller_->adaptive() && unresolved(h)) {
       return false;
@@ -360,7 +241,8 @@ private:
     if (!at_end && grew_past_bound(y_norm)) {
       return false;
     }
-    return at_end || !controller_->adaptive() || !collapsed(to_string(o_.control));
+    return at_end || !controller_->adaptive() ||
+           !collapsed(controller_->proposed(), to_string(o_.control));
   }
 
   /// The stepper's result as a status; false when the run stops.
@@ -388,34 +270,11 @@ private:
     return false;
   }
 
-  /// True (with the status) when the rule's next step is below the floor. Allocates only then.
-  bool collapsed(const std::string_view rule) {
-    const double dt = controller_->proposed();
-    if (dt >= dt_floor_) {
-      return false;
-    }
-    stop(Status::step_collapse, "the " + std::string(rule) + " step fell to " + format_value(dt) +
-                                    " s below the floor " + format_value(dt_floor_) +
-                                    " s at t = " + format_value(current_.t) + " s");
-    return true;
-  }
-
-  const dyn::SecondOrderSystem& system_;
-  const Options& o_;
-  double span_;
-  double dt_floor_;
-  double eps_t_;  // "at t_end" within round-off of the time sum
-  State current_;
-  State trial_;
   Recorder recorder_;
-  StepStatistics stats_;
   std::unique_ptr<Stepper> stepper_;
   std::unique_ptr<StepController> controller_;
   double err_coeff_ = 0.0;
   la::Vector e_work_;  // the error rule's local-error vector (unresolved)
-  double y0_norm_;
-  std::chrono::steady_clock::time_point wall_start_;
-  Summary summary_;
 };
 
 }  // namespace
