@@ -193,7 +193,8 @@ void BM_RadauTestCase1(benchmark::State& state) {
   error_controlled_case_1(state, integ::Method::radau_iia);
 }
 
-// Newmark (1/4, 1/2) with the Zienkiewicz–Xie error control on the same case and tolerances.
+// Newmark (1/4, 1/2) with the Zienkiewicz–Xie error control on the same case, tolerances
+// 1e-3 … 1e-9.
 void BM_NewmarkErrorTestCase1(benchmark::State& state) {
   error_controlled_case_1(state, integ::Method::newmark);
 }
@@ -215,4 +216,4 @@ BENCHMARK(BM_ErrorVsJerkStepRatio)->Unit(benchmark::kMillisecond)->Iterations(1)
 // @req NFR-INT-20
 BENCHMARK(BM_RadauTestCase1)->DenseRange(2, 9)->Unit(benchmark::kMillisecond);
 // @req NFR-INT-20
-BENCHMARK(BM_NewmarkErrorTestCase1)->DenseRange(5, 9)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NewmarkErrorTestCase1)->DenseRange(3, 9)->Unit(benchmark::kMillisecond);

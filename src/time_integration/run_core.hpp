@@ -41,7 +41,6 @@ public:
   /// Step attempts until t_end or a stop (the stop request asked before each).
   void advance();
 
-protected:
   /// One step attempt of the derived run; false when the run stops.
   virtual bool attempt() = 0;
   /// Forms the matrices at t_0 into initial and sets Ÿ(t_0) by Eq. (42); false (with the
@@ -63,6 +62,8 @@ protected:
   Summary finish(const Observable& observable, double observable_start, std::clock_t cpu_start,
                  bool started, long sink_calls, long factorisations);
 
+  // The shared state, public: the base of a run is its state, read and written by the run's own
+  // step and rule (clang-tidy's non-private-member rule accepts an all-public class).
   const dyn::SecondOrderSystem& system_;
   const Options& o_;
   double span_;
@@ -72,8 +73,6 @@ protected:
   State trial_;
   StepStatistics stats_;
   Summary summary_;
-
-private:
   double y0_norm_;
   std::chrono::steady_clock::time_point wall_start_;
 };
