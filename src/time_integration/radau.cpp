@@ -410,7 +410,11 @@ private:
     return at_end || !control_.adaptive() || !collapsed(control_.proposed(), kRule);
   }
 
+  /// The step's result as a status; false when the run stops (allocates only then).
   bool stepped(const StepResult result, const double h) {
+    if (result == StepResult::ok) {
+      return true;
+    }
     const std::string where =
         " the step from t = " + format_value(current_.t) + " s with dt = " + format_value(h) + " s";
     switch (result) {

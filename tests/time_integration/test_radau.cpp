@@ -13,6 +13,7 @@
 #include "flexb_test_support.hpp"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace integ = flexb::integ;
@@ -163,4 +164,42 @@ TEST(RadauIIA, JerkRuleIsRefused) {
   EXPECT_THROW((void)integ::integrate(sys, y0, v0, radau(integ::StepControl::jerk, 0.1, 1.0)),
                flexb::InvalidArgument);
   EXPECT_EQ(integ::to_string(integ::Method::radau_iia), "radau-iia");
+}
+
+// @req R-INT-20
+// Expected: the Radau IIA run stops with the same statuses as the other methods — the matrices
+// not formed at a stage time (system_failure, history kept up to the last accepted state), a
+// NaN in K (non_finite), the step budget (budget_exceeded), a step below the floor
+// (step_collapse) — each with its message; the values are chosen so that each case is reached
+// within a few steps.
+TEST(RadauIIA, FailuresAreStatuses) {
+  const auto spring = [](const double t, flexb::dyn::SystemMatrices& m) {
+    m.M = la::Matrix::Constant(1, 1, 1.0);
+    m.C = la::Matrix::Constant(1, 1, 0.0);
+    m.K = la::Matrix::Constant(1, 1, t > 0.55 ? NAN : 4.0);
+    m.F = la::zeros(1);
+  };
+  const la::Vector one = la::Vector::Constant(1, 1.0);
+  const la::Vector zero = la::zeros(1);
+  const flexb::testing::FunctionSystem failing(1, spring, 0.305);
+  const integ::Summary f =
+      integ::integrate(failing, one, zero, radau(integ::StepControl::constant, 0.1, 1.0));
+  EXPECT_EQ(f.status, integ::Status::system_failure);
+  // Stages at t_n + (0.155, 0.645, 1) h: the fourth step's first (0.3155 s) is past 0.305 s.
+  EXPECT_EQ(f.steps, 3);
+  EXPECT_NE(f.message.find("could not be formed"), std::string::npos) << f.message;
+  const flexb::testing::FunctionSystem nan_k(1, spring);
+  const integ::Summary n =
+      integ::integrate(nan_k, one, zero, radau(integ::StepControl::constant, 0.1, 1.0));
+  EXPECT_EQ(n.status, integ::Status::non_finite);
+  EXPECT_EQ(n.steps, 5);  // the sixth step's second stage (0.5645 s) is past 0.55 s
+  integ::Options budget = radau(integ::StepControl::error, 1e-3, 1.0);
+  budget.max_steps = 3;
+  const integ::Summary b = integ::integrate(nan_k, one, zero, budget);
+  EXPECT_EQ(b.status, integ::Status::budget_exceeded);
+  integ::Options floor = radau(integ::StepControl::error, 1e-3, 1.0);
+  floor.dt_floor = 1e-3;
+  floor.tolerance = 1e-16;  // τ ≈ 1.6e-13: the first step of 1e-3 s is rejected, its retry below the floor
+  const integ::Summary c = integ::integrate(nan_k, one, zero, floor);
+  EXPECT_EQ(c.status, integ::Status::step_collapse) << c.message;
 }
