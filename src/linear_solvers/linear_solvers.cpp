@@ -260,20 +260,40 @@ SymmetricEigenvalues banded_generalized_eigenvalues(const Matrix& k, const Matri
 
 namespace {
 
-// Eigenvalues only: LAPACK's dhseqr with job "E" (Anderson et al. 1999), through dgeev without
-// vectors (balancing dgebal, Hessenberg reduction dgehrd, then the Francis double-shift QR on
-// the active window only). Eigen's RealSchur forms the whole quasi-triangular T even when no
-// vectors are wanted, about twice the work; and LAPACK is compiled optimised whatever flexb's
-// build (the stability sweeps' eigenvalues under the sanitizers of the test build).
+// Eigenvalues only, by LAPACK (Anderson et al. 1999): the Hessenberg reduction dgehrd, then the
+// double-shift QR of dlahqr without the Schur form (wantt = wantz = false), which updates only
+// the active window — Eigen's RealSchur forms the whole quasi-triangular T even when no vectors
+// are wanted, about twice the work. dlahqr rather than dhseqr: above n = 75 dhseqr switches to
+// the multi-shift sweeps with aggressive early deflation, whose matrix products with a
+// reference BLAS cost more than they save at the sizes here (2n ≤ a few hundred). LAPACK is
+// compiled optimised whatever flexb's build (the test build runs the sweeps' eigenvalues under
+// the sanitizers). The caller balances (balance() below).
+extern "C" void dlahqr_(const lapack_int* wantt, const lapack_int* wantz, const lapack_int* n,
+                        const lapack_int* ilo, const lapack_int* ihi, double* h,
+                        const lapack_int* ldh, double* wr, double* wi, const lapack_int* iloz,
+                        const lapack_int* ihiz, double* z, const lapack_int* ldz,
+                        lapack_int* info);
+
 GeneralEigenResult lapack_eigenvalues(const Matrix& a) {
   GeneralEigenResult result;
-  Matrix work = a;
-  const lapack_int n = static_cast<lapack_int>(a.rows());
+  Matrix h = a;
+  const auto n = static_cast<lapack_int>(a.rows());
+  Vector tau(std::max<Index>(a.rows() - 1, 1));
+  if (LAPACKE_dgehrd(LAPACK_COL_MAJOR, n, 1, n, h.data(), n, tau.data()) != 0) {
+    result.status = Status::numerical_issue;
+    return result;
+  }
+  for (Index j = 0; j + 2 < a.rows(); ++j) {
+    h.col(j).tail(a.rows() - j - 2).setZero();  // the reflectors below the subdiagonal
+  }
   Vector wr(a.rows());
   Vector wi(a.rows());
-  double no_vectors = 0.0;
-  const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', n, work.data(), n, wr.data(),
-                                        wi.data(), &no_vectors, 1, &no_vectors, 1);
+  const lapack_int no = 0;
+  const lapack_int one = 1;
+  lapack_int info = 0;
+  double no_z = 0.0;
+  dlahqr_(&no, &no, &n, &one, &n, h.data(), &n, wr.data(), wi.data(), &one, &one, &no_z, &one,
+          &info);
   if (info != 0) {
     result.status = info > 0 ? Status::no_convergence : Status::numerical_issue;
     return result;

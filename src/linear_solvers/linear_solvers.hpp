@@ -2,8 +2,8 @@
 // Secret: which factorisations and eigen-solvers are used (Eigen's partial-pivot LU, LLᵀ,
 // GeneralizedSelfAdjointEigenSolver, SelfAdjointEigenSolver, EigenSolver, the Padé
 // matrix exponential; LAPACK's banded LU gbtrf, the symmetric banded eigen-solver sbgv and the
-// SVD gesvd and the eigenvalues-only geev through LAPACKE) and how their numerical failure is
-// detected.
+// SVD gesvd through LAPACKE, the Hessenberg reduction gehrd and QR lahqr for eigenvalues only)
+// and how their numerical failure is detected.
 //
 // After Eigen: numerical failure is a returned Status, misuse (wrong dimensions, non-finite
 // input) is an InvalidArgument exception naming the offending value.
@@ -178,7 +178,7 @@ struct GeneralEigenResult {
 };
 
 /// A v = λ v for a real square A (real Schur form, then back-substitution when vectors wanted;
-/// eigenvalues only: LAPACK's dgeev without vectors).
+/// eigenvalues only: LAPACK's dgehrd and dlahqr).
 [[nodiscard]] GeneralEigenResult general_eigen(const Matrix& a, bool compute_eigenvectors);
 
 /// Balances A in place for its eigenvalues: A ← S⁻¹ A S with S diagonal of powers of 2
