@@ -377,6 +377,36 @@ TEST(References, NothingOutsideTheRepositoryIsCited) {
 }
 
 // @req NFR-CI-1
+// tools/gcovr-skips passes gcovr's warnings only where every unparsed gcov line carries a negative
+// count (a lost increment of the plain counters on a thread: an executed line, skipped), and
+// fails on any other unparsed line or gcovr error. The texts are gcovr 5.2's warning format.
+TEST(GcovrSkips, OnlyNegativeCountsPass) {
+  const fs::path tool = kSource / "tools" / "gcovr-skips";
+  const fs::path root = fresh("gcovr-skips");
+  const std::string head = "(WARNING) Unrecognized GCOV output for /r/src/a.cpp\n";
+  const std::string tail =
+      "\tThis is indicative of a gcov output parse error.\n\tPlease report this to the gcovr "
+      "developers\n\tat <https://github.com/gcovr/gcovr/issues>.\n(WARNING) Exception during "
+      "parsing:\n\tUnknownLineType:        -3:   12:  foo();\n";
+  write(root / "negative.err",
+        head + "\t         -3:   12:  foo();\n\t  branch  0 taken -1\n" + tail);
+  ToolRun r = run_python(tool, root / "negative.err", "gcovr-skips-negative");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "2 line(s) with a negative count")) << r.output;
+  write(root / "empty.err", "");
+  r = run_python(tool, root / "empty.err", "gcovr-skips-empty");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "0 line(s)")) << r.output;
+  write(root / "other.err", head + "\t         -3:   12:  foo();\n\t  something else\n" + tail);
+  r = run_python(tool, root / "other.err", "gcovr-skips-other");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "something else")) << r.output;
+  write(root / "error.err", "(ERROR) Exiting because of parse errors.\n");
+  r = run_python(tool, root / "error.err", "gcovr-skips-error");
+  EXPECT_EQ(r.status, 1) << r.output;
+}
+
+// @req NFR-CI-1
 TEST(CiGates, GateDefinitionsAreNotWeakened) {
   const std::string check = read(kSource / "tools" / "check");
   EXPECT_TRUE(contains(check, "set -euo pipefail"));
@@ -399,9 +429,13 @@ TEST(CiGates, GateDefinitionsAreNotWeakened) {
   const auto preset_end = presets.find('}', presets.find('}', preset) + 1);  // after its cacheVariables
   const std::string ci = presets.substr(preset, preset_end - preset);
   for (const char* option : {"-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-                             "--coverage", "-fprofile-update=atomic"}) {
+                             "--coverage", "-fprofile-update=single"}) {
     EXPECT_TRUE(contains(ci, option)) << "preset check lacks " << option << ":\n" << ci;
   }
+  // The plain counters' lost increments (threads) make negative counts that gcovr skips; any
+  // other parse error fails the gate (tools/gcovr-skips, GcovrSkips.OnlyNegativeCountsPass).
+  EXPECT_TRUE(contains(check, "--gcov-ignore-parse-errors"));
+  EXPECT_TRUE(contains(check, "python3 tools/gcovr-skips build/check/gcovr.err"));
   // clang-tidy checks every src/*.cpp (in the units of the check build) and the release stage
   // compiles what ships without the unity build.
   EXPECT_TRUE(contains(check, "is in no translation unit of build/check"));
