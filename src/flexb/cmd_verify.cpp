@@ -1,13 +1,18 @@
-// flexb verify [--json] [--report DIR]: the thesis's published values against the computed ones
-// (src/verification_catalogue), one line per check; exit 1 when any check fails.
+// flexb verify [--json] [--report DIR] [--hard [--short]]: the thesis's published values against
+// the computed ones (src/verification_catalogue), one line per check, and the hard-case suite
+// (SRS Sec. 4.5, requirements/functional/hard.md), one row per case; exit 1 when any fails.
 #include "flexb/command.hpp"
+#include "contracts/contracts.hpp"
 #include "output/output.hpp"
+#include "problem_definition/scene.hpp"
+#include "verification_catalogue/beam_data.hpp"
 #include "verification_catalogue/check.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -23,6 +28,8 @@ struct VerifyOptions {
   bool json = false;
   std::string report;
   int chapter = 0;  // 0: every chapter
+  bool hard = false;        // --hard: the hard-case suite only
+  bool short_form = false;  // --short: the hard cases' short forms
   AnalysisOptions analysis;  // --plot only (no progress line)
 };
 
@@ -105,7 +112,7 @@ void print_table(const std::vector<verify::Check>& checks, std::ostream& o) {
   }
 }
 
-out::Json to_json(const std::vector<verify::Check>& checks) {
+out::Json to_json(const std::vector<verify::Check>& checks, const out::Json* hard) {
   out::Json list = out::Json::Array{};
   for (const auto& k : checks) {
     out::Json j;
@@ -136,6 +143,9 @@ out::Json to_json(const std::vector<verify::Check>& checks) {
       "known_disagreement", c.known);
   out::Json doc;
   doc.set("version", version()).set("checks", std::move(list)).set("summary", std::move(summary));
+  if (hard != nullptr) {
+    doc.set("hard", *hard);
+  }
   return doc;
 }
 
@@ -281,11 +291,211 @@ bool draw_checks(const std::vector<verify::Check>& checks, const std::filesystem
   return p.ok;
 }
 
-/// Writes the report into dir; returns the files written (report.md, checks.csv, checks.png).
+// ---- the hard-case suite --------------------------------------------------------------------
+
+/// 1 when the condition holds, else 0 (a criterion on a status as a check of 1 ± 0).
+double holds(const bool condition) { return condition ? 1.0 : 0.0; }
+
+/// A row of the command's own (a defect class of the scene reader or the command line).
+verify::HardCase command_row(verify::Check check, std::string criterion, const bool refused,
+                             const std::clock_t start) {
+  verify::HardCase h;
+  h.check = std::move(check);
+  h.criterion = std::move(criterion);
+  h.status = refused ? "refused" : "accepted";
+  h.cpu_seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  return h;
+}
+
+/// Damping ratios [0.999, 0] on the 4-element beam of L = 0.525 m give mode 3 a negative ratio
+/// (R-SCENE-10): the scene is refused naming damping.modal_ratios.
+verify::HardCase negative_damping() {
+  const std::clock_t start = std::clock();
+  const std::string text =
+      "[beam]\nrho_A = " + out::format_double(verify::kYuhYoungRhoA) +
+      "\nEI = " + out::format_double(verify::kYuhYoungEI) +
+      "\nelements = 4\n[axial]\nprofile = \"polynomial\"\nL0 = 0.525\nv = -0.1145\n"
+      "[damping]\nmodal_ratios = [0.999, 0.0]\n";
+  std::string key;
+  try {
+    (void)scene::read_scene(text, "hard-case.toml");
+  } catch (const scene::SceneError& e) {
+    key = e.key();
+  }
+  return command_row(
+      verify::compare("hard/negative-damping", "R-SCENE-10", "Sec. 4.1, Eqs. (4.1), (4.2)",
+                      "1 if the scene is refused naming damping.modal_ratios, else 0", 1.0,
+                      holds(key == "damping.modal_ratios"), 0.0, "a status"),
+      "modal_ratios = [0.999, 0] (mode 3 would get ξ3 = −0.40) is refused", !key.empty(), start);
+}
+
+/// An output path that names the scene file by another spelling is refused (R-INPUT-2).
+verify::HardCase output_is_input() {
+  const std::clock_t start = std::clock();
+  const SceneInput in{"scenes/ch4-yuh-young-tc1.toml", {}};
+  int refused = 0;
+  for (const char* out : {"scenes/./ch4-yuh-young-tc1.toml", "scenes/../scenes/ch4-yuh-young-tc1.toml"}) {
+    try {
+      in.refuse_as_output(out, "--out");
+    } catch (const InvalidArgument&) {
+      ++refused;
+    }
+  }
+  return command_row(
+      verify::compare("hard/output-is-input", "R-INPUT-2", "SRS Sec. 3.4",
+                      "1 if both spellings of the scene as an output are refused, else 0", 1.0,
+                      holds(refused == 2), 0.0, "a status"),
+      "an output naming the scene file (scenes/./x, scenes/../scenes/x) is refused", refused == 2,
+      start);
+}
+
+/// The suite: the catalogue's hard cases (its stability rows from `catalogue` when it holds
+/// them), then the command's own; SIGINT/SIGTERM stop it between cases.
+std::vector<verify::HardCase> hard_suite(const bool short_form,
+                                         const std::vector<verify::Check>& catalogue) {
+  const verify::HardForm form = short_form ? verify::HardForm::short_form : verify::HardForm::full;
+  std::vector<verify::HardCase> rows;
+  for (const std::string& name : verify::hard_case_ids()) {
+    throw_if_stopped("verify");
+    std::vector<verify::HardCase> part = verify::hard_case(name, form, &catalogue);
+    rows.insert(rows.end(), part.begin(), part.end());
+  }
+  rows.push_back(negative_damping());
+  rows.push_back(output_is_input());
+  return rows;
+}
+
+int hard_failures(const std::vector<verify::HardCase>& rows) {
+  return static_cast<int>(std::count_if(rows.begin(), rows.end(), [](const verify::HardCase& h) {
+    return h.check.verdict == verify::Verdict::fail;
+  }));
+}
+
+std::string hard_summary_line(const std::vector<verify::HardCase>& rows, const bool short_form) {
+  const int fail = hard_failures(rows);
+  return std::to_string(rows.size()) + " hard cases (" + (short_form ? "short" : "full") +
+         " form): " + std::to_string(static_cast<int>(rows.size()) - fail) + " pass, " +
+         std::to_string(fail) + " fail";
+}
+
+/// A figure of a row: "-" when the case has none (NaN).
+std::string figure(const double x) { return std::isnan(x) ? "-" : out::format_double(x); }
+
+/// A figure of the report: four significant digits, "-" when none.
+std::string report_figure(const double x) {
+  if (std::isnan(x)) {
+    return "-";
+  }
+  std::array<char, 32> buffer{};
+  (void)std::snprintf(buffer.data(), buffer.size(), "%.4g", x);
+  return buffer.data();
+}
+
+void print_hard_table(const std::vector<verify::HardCase>& rows, std::ostream& o) {
+  o << "case | requirement | steps | error estimate | t reached (s) | CPU (s) | status | "
+       "measured | tolerance | verdict\n";
+  for (const verify::HardCase& h : rows) {
+    const verify::Check& k = h.check;
+    o << k.id << " | " << k.requirement << " | " << h.steps << " | " << figure(h.error) << " | "
+      << figure(h.t_reached) << " | " << short_number(h.cpu_seconds) << " | " << h.status
+      << " | " << out::format_double(k.computed) << " (target " << out::format_double(k.published)
+      << ") | " << out::format_double(k.tolerance) << " | " << verify::to_string(k.verdict)
+      << "\n    checks: " << h.criterion << "; measured: " << k.quantity << "\n";
+  }
+}
+
+out::Json finite_or_null(const double x) { return std::isfinite(x) ? out::Json(x) : out::Json(); }
+
+out::Json hard_json(const std::vector<verify::HardCase>& rows, const bool short_form) {
+  out::Json list = out::Json::Array{};
+  for (const verify::HardCase& h : rows) {
+    const verify::Check& k = h.check;
+    out::Json j;
+    j.set("id", k.id)
+        .set("requirement", k.requirement)
+        .set("criterion", h.criterion)
+        .set("source", k.source)
+        .set("quantity", k.quantity)
+        .set("target", k.published)
+        .set("computed", finite_or_null(k.computed))
+        .set("tolerance", k.tolerance)
+        .set("tolerance_reason", k.tolerance_reason)
+        .set("steps", static_cast<std::int64_t>(h.steps))
+        .set("error_estimate", finite_or_null(h.error))
+        .set("t_reached", finite_or_null(h.t_reached))
+        .set("cpu_seconds", h.cpu_seconds)
+        .set("status", h.status)
+        .set("verdict", verify::to_string(k.verdict));
+    list.push(std::move(j));
+  }
+  const int fail = hard_failures(rows);
+  out::Json summary;
+  summary.set("form", short_form ? "short" : "full")
+      .set("total", rows.size())
+      .set("pass", static_cast<int>(rows.size()) - fail)
+      .set("fail", fail);
+  out::Json doc;
+  doc.set("cases", std::move(list)).set("summary", std::move(summary));
+  return doc;
+}
+
+void write_hard_csv(const std::vector<verify::HardCase>& rows, const std::filesystem::path& path) {
+  out::AtomicFile csv(path);
+  out::CsvWriter w(csv.stream(), {"id", "requirement", "verdict", "steps", "error_estimate",
+                                  "t_reached", "cpu_seconds", "status", "computed", "target",
+                                  "tolerance"});
+  for (const verify::HardCase& h : rows) {
+    const verify::Check& k = h.check;
+    w.row({k.id, k.requirement, verify::to_string(k.verdict), static_cast<double>(h.steps),
+           h.error, h.t_reached, h.cpu_seconds, h.status, k.computed, k.published, k.tolerance});
+  }
+  csv.commit();
+}
+
+/// The report's section of the hard cases.
+void write_hard_section(const std::vector<verify::HardCase>& rows, const bool short_form,
+                        Footnotes& notes, std::ostream& md) {
+  md << "\n## Hard cases (" << hard_summary_line(rows, short_form) << ")\n\n"
+     << "The cases that must stay numerically stable (requirements/SRS.md Sec. 4.5) and each "
+        "class of numerical defect fixed before, re-run (requirements/functional/hard.md). "
+        "Steps, error estimate and time reached are the run's (\"-\": no time integration; a "
+        "stability row's steps count the critical values compared); the verdict is the "
+        "criterion's: |measured - target| <= tolerance.\n\n"
+     << "| Case | Requirement | Checks | Steps | Error estimate | t reached (s) | CPU (s) | "
+        "Status | Measured | Target | Tolerance | Verdict |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const verify::HardCase& h : rows) {
+    const verify::Check& k = h.check;
+    md << "| " << md_cell(k.id) << " | " << md_cell(k.requirement) << " | "
+       << md_cell(h.criterion) << " (" << md_cell(k.quantity) << ") | " << h.steps << " | "
+       << report_figure(h.error) << " | " << report_figure(h.t_reached) << " | "
+       << short_number(h.cpu_seconds)
+       << " | " << md_cell(h.status) << " | " << rounded(k.computed, k.tolerance) << " | "
+       << rounded(k.published, k.tolerance) << " | " << short_number(k.tolerance)
+       << notes.mark(k.tolerance_reason) << " | "
+       << (k.verdict == verify::Verdict::fail ? "**FAIL**" : verify::to_string(k.verdict))
+       << " |\n";
+  }
+}
+
+/// The hard cases a report holds, if any.
+struct HardRows {
+  const std::vector<verify::HardCase>* rows = nullptr;  ///< null: the suite did not run
+  bool short_form = false;
+};
+
+/// Writes the report into dir; returns the files written (report.md, checks.csv, checks.png,
+/// hard-cases.csv with the hard cases).
 std::vector<std::filesystem::path> write_report(const std::vector<verify::Check>& checks,
+                                                const HardRows& hard,
                                                 const std::filesystem::path& dir) {
   write_checks_csv(checks, dir / "checks.csv");
   std::vector<std::filesystem::path> written{dir / "report.md", dir / "checks.csv"};
+  if (hard.rows != nullptr) {
+    write_hard_csv(*hard.rows, dir / "hard-cases.csv");
+    written.push_back(dir / "hard-cases.csv");
+  }
+  const int hard_fail = hard.rows != nullptr ? hard_failures(*hard.rows) : 0;
   std::string plot_note;
   if (!checks.empty()) {
     const out::PlotResult p = out::plot(out::PlotKind::checks, dir / "checks.csv",
@@ -306,13 +516,18 @@ std::vector<std::filesystem::path> write_report(const std::vector<verify::Check>
   md << "# flexb verification report\n\n"
      << "**" << c.pass << " within tolerance; " << c.known
      << " outside with evidence (listed below)"
-     << (c.fail > 0 ? "; " + std::to_string(c.fail) + " FAILED" : std::string()) << ".**\n\n"
+     << (c.fail > 0 ? "; " + std::to_string(c.fail) + " FAILED" : std::string())
+     << (hard_fail > 0 ? "; " + std::to_string(hard_fail) + " hard cases FAILED" : std::string())
+     << ".**\n\n"
      << "- Build: " << version() << "\n"
      << "- Date: " << today_utc() << "\n"
      << "- Summary: " << summary_line(checks.size(), c) << "\n"
+     << (hard.rows != nullptr ? "- Hard cases: " + hard_summary_line(*hard.rows, hard.short_form) + "\n"
+                              : std::string())
      << "- Verdict: "
-     << (c.fail == 0 ? "every check passes or is a documented disagreement with the thesis"
-                     : "FAILED: at least one check is outside its tolerance")
+     << (c.fail == 0 && hard_fail == 0
+             ? "every check passes or is a documented disagreement with the thesis"
+             : "FAILED: at least one check is outside its tolerance")
      << "\n\n"
      << "Each check compares a value the thesis (or the literature) publishes with the value "
         "flexb computes; it passes when |computed - published| <= tolerance. A check outside the "
@@ -321,14 +536,17 @@ std::vector<std::filesystem::path> write_report(const std::vector<verify::Check>
         "beyond the tolerance; the reason for each tolerance is its footnote.\n\n"
      << plot_note;
   Footnotes notes;
-  if (checks.empty()) {
+  if (checks.empty() && hard.rows == nullptr) {
     md << "No verification checks are built yet.\n";
-  } else {
+  } else if (!checks.empty()) {
     md << "## Published values (" << published.size() << " checks)\n\n";
     write_table(published, notes, md);
     md << "\n## Internal criteria (" << internal.size()
        << " checks: no published value, the criterion is 0 within the tolerance)\n\n";
     write_table(internal, notes, md);
+  }
+  if (hard.rows != nullptr) {
+    write_hard_section(*hard.rows, hard.short_form, notes, md);
   }
   if (c.known > 0) {
     write_disagreements(checks, md);
@@ -339,11 +557,14 @@ std::vector<std::filesystem::path> write_report(const std::vector<verify::Check>
   return written;
 }
 
-int run_verify(const VerifyOptions& o) {
-  // SIGINT/SIGTERM: the catalogue stops after the chapter being checked (Interrupted, exit 1);
-  // nothing is printed or written before every chapter asked for is checked.
-  const StopSignals signals;
+
+/// The catalogue's checks of the chapters asked for: none with --hard, one chapter with
+/// --chapter, else all.
+std::vector<verify::Check> catalogue_checks(const VerifyOptions& o) {
   std::vector<verify::Check> checks;
+  if (o.hard) {
+    return checks;
+  }
   const std::vector<int> chapters =
       o.chapter == 0 ? std::vector<int>{3, 4, 5, 6} : std::vector<int>{o.chapter};
   for (const int chapter : chapters) {
@@ -351,16 +572,35 @@ int run_verify(const VerifyOptions& o) {
     std::vector<verify::Check> part = verify::checks_of_chapter(chapter);
     checks.insert(checks.end(), part.begin(), part.end());
   }
+  return checks;
+}
+
+int run_verify(const VerifyOptions& o) {
+  // SIGINT/SIGTERM: the catalogue stops after the chapter (the suite after the hard case) being
+  // checked (Interrupted, exit 1); nothing is printed or written before all asked for is checked.
+  const StopSignals signals;
+  const std::vector<verify::Check> checks = catalogue_checks(o);
+  // The hard cases: with --hard, and in a report of the whole catalogue.
+  const bool with_hard = o.hard || (!o.report.empty() && o.chapter == 0);
+  const std::vector<verify::HardCase> hard =
+      with_hard ? hard_suite(o.short_form, checks) : std::vector<verify::HardCase>{};
   throw_if_stopped("verify");
   if (o.json) {
-    std::cout << to_json(checks).dump() << "\n";
+    const out::Json hard_doc = hard_json(hard, o.short_form);
+    std::cout << to_json(checks, with_hard ? &hard_doc : nullptr).dump() << "\n";
   } else {
-    print_table(checks, std::cout);
-    std::cout << summary_line(checks.size(), count(checks)) << "\n";
+    if (!o.hard) {
+      print_table(checks, std::cout);
+      std::cout << summary_line(checks.size(), count(checks)) << "\n";
+    }
+    if (with_hard) {
+      print_hard_table(hard, std::cout);
+      std::cout << hard_summary_line(hard, o.short_form) << "\n";
+    }
   }
   std::vector<std::filesystem::path> written;
   if (!o.report.empty()) {
-    written = write_report(checks, o.report);
+    written = write_report(checks, {with_hard ? &hard : nullptr, o.short_form}, o.report);
   }
   if (o.analysis.plot() && !checks.empty()) {
     // --plot: the report's own checks.png, or the plot where --plot=FILE says.
@@ -373,7 +613,7 @@ int run_verify(const VerifyOptions& o) {
   for (const std::filesystem::path& f : written) {
     print_written(f, o.json);
   }
-  return count(checks).fail == 0 ? kSuccess : kAnalysisSaysNo;
+  return count(checks).fail == 0 && hard_failures(hard) == 0 ? kSuccess : kAnalysisSaysNo;
 }
 
 }  // namespace
@@ -387,11 +627,22 @@ Registration register_verify(CLI::App& app) {
   cmd->add_flag("--json", opts->json, "Print the checks as one JSON object");
   cmd->add_option("--report", opts->report,
                   "Write a Markdown verification report with its plot into this directory");
-  cmd->add_option("--chapter", opts->chapter,
+  auto* chapter = cmd->add_option("--chapter", opts->chapter,
                   "Only the checks of this chapter of the thesis: 3 (element, frequencies), 4 "
                   "(time integration runs, App. C), 5 (stability tables, App. F, G), 6 (the rotating "
                   "beam)")
       ->check(CLI::IsMember({3, 4, 5, 6}));
+  auto* hard = cmd->add_flag(
+      "--hard", opts->hard,
+      "Only the hard-case suite (requirements/SRS.md Sec. 4.5): the cases that must stay "
+      "numerically stable and each numerical defect class fixed before, one row each: case, "
+      "requirement, what is checked, the run's steps, error estimate, time reached and status, "
+      "the measured value against its target and tolerance, pass/FAIL (exit 1 on a FAIL); "
+      "--report without --chapter includes the suite too");
+  cmd->add_flag("--short", opts->short_form,
+                "The hard cases' short forms (fewer elements, shorter spans: seconds under the "
+                "sanitizers), with --hard or --report");
+  hard->excludes(chapter);
   opts->analysis.add_plot_to(
       *cmd, "Draw |computed - published| / tolerance of every check: checks.png in --report "
             "(the report's own; drawn with --report anyway), else in the working directory; "

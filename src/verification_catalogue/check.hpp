@@ -6,6 +6,7 @@
 // transcribe"). `flexb verify` prints these checks; verification/ asserts them.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +73,38 @@ struct Check {
 /// All chapters in order: chapter 3, chapter 4 (with its long runs, chapter4_long_checks()),
 /// chapter 5, chapter 6.
 [[nodiscard]] std::vector<Check> all_checks();
+
+/// The size of a hard case: `full`, the case as the SRS names it (Sec. 4.5); `short_form`, the
+/// same criterion on fewer elements or a shorter span, for the instrumented CI build.
+enum class HardForm { full, short_form };
+
+/// One row of the hard-case suite (`flexb verify --hard`, requirements/functional/hard.md): the
+/// check (id, requirement, source, the measured quantity against its target and tolerance, the
+/// verdict), the fit criterion in words and the figures the run or analysis produced.
+struct HardCase {
+  Check check;
+  std::string criterion;   ///< what is checked, in words
+  long steps = 0;          ///< accepted time steps (stability rows: critical values compared)
+  double error = std::numeric_limits<double>::quiet_NaN();  ///< the run's error estimate
+                                                            ///< (Σ‖e_n‖∞/S); NaN: no run
+  double t_reached = std::numeric_limits<double>::quiet_NaN();  ///< s; NaN: no run
+  double cpu_seconds = 0.0;  ///< processor time of the case
+  std::string status;        ///< the run's status (integ::to_string: "completed", …) or the
+                             ///< analysis's
+};
+
+/// The names of the hard cases, in the suite's order (each gives one or more rows).
+[[nodiscard]] std::vector<std::string> hard_case_ids();
+
+/// The rows of one hard case. A case made of catalogue checks (the stability tables) takes them
+/// from `catalogue` when it holds them (all_checks() or checks_of_chapter(5), computed already),
+/// and computes them otherwise. Pre: name is one of hard_case_ids() (InvalidArgument).
+[[nodiscard]] std::vector<HardCase> hard_case(const std::string& name, HardForm form,
+                                              const std::vector<Check>* catalogue = nullptr);
+
+/// Every hard case in order (hard_case of each of hard_case_ids()).
+[[nodiscard]] std::vector<HardCase> hard_cases(HardForm form,
+                                               const std::vector<Check>* catalogue = nullptr);
 
 /// The checks of one chapter (3, 4 with its long runs, 5 or 6). Pre: chapter in {3, 4, 5, 6}
 /// (InvalidArgument).

@@ -18,10 +18,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <algorithm>
 #include <cctype>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -606,9 +608,9 @@ std::string json_string(const std::string& json, const std::string& key, const s
 }  // namespace
 
 // @req NFR-TRACE-7
-// The checks are those of the whole catalogue as `flexb verify --json` prints them: the CTest
-// fixture verify_report (tests/flexb) evaluates the catalogue once per test run for this test and
-// the CLI's (minutes under ASan).
+// The checks are those of the whole catalogue as `flexb verify --json` prints them, and the rows
+// of the hard-case suite after them ("hard", the short forms): the CTest fixture verify_report
+// (tests/flexb) evaluates both once per test run for this test and the CLI's (minutes under ASan).
 TEST(VerificationCatalogue, EveryCheckNamesADefinedRequirementAndItsEvidence) {
   // The requirement IDs defined by the headings "### R-AREA-N — …" of requirements/**.md.
   std::set<std::string> defined;
@@ -626,35 +628,40 @@ TEST(VerificationCatalogue, EveryCheckNamesADefinedRequirementAndItsEvidence) {
   ASSERT_TRUE(defined.contains("R-VER-1"));
   const std::string json = read(fs::path{FLEXB_BINARY_DIR} / "verify-report.json");
   ASSERT_FALSE(json.empty()) << "no output of the fixture test verify_report: run this with ctest";
-  std::vector<std::size_t> starts;  // where each check's object begins: its "id"
-  for (auto at = json.find("\"id\": \""); at != std::string::npos;
-       at = json.find("\"id\": \"", at + 1)) {
-    starts.push_back(at);
-  }
-  const auto total = json.find("\"total\": ");
-  ASSERT_NE(total, std::string::npos) << "no summary in the catalogue's JSON:\n" << json;
-  ASSERT_EQ(starts.size(), std::stoul(json.substr(total + 9))) << "checks in the JSON";
-  starts.push_back(json.size());
+  // The catalogue's checks, then (after "hard") the hard cases' rows, each with its own total.
+  const std::size_t hard_at = std::min(json.find("\"hard\": {"), json.size());
+  ASSERT_LT(hard_at, json.size()) << "no hard cases in the report's JSON (verify --report)";
   std::set<std::string> ids;
-  for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
-    const auto field = [&](const char* key) {
-      return json_string(json, key, starts[k], starts[k + 1]);
-    };
-    const std::string id = field("id");
-    EXPECT_TRUE(defined.contains(field("requirement")))
-        << "check " << id << " names requirement '" << field("requirement")
-        << "', not defined in requirements/";
-    EXPECT_TRUE(ids.insert(id).second) << "check ID " << id << " is used twice";
-    EXPECT_FALSE(field("source").empty()) << "check " << id << " has no source in the thesis";
-    EXPECT_FALSE(field("tolerance_reason").empty())
-        << "check " << id << " gives no reason for its tolerance";
-    if (field("verdict") == flexb::verify::to_string(flexb::verify::Verdict::known_disagreement)) {
-      EXPECT_FALSE(field("evidence").empty()) << "known disagreement " << id << " has no evidence";
-      const auto expected = json.find("\"expected\": {", starts[k]);
-      ASSERT_TRUE(expected < starts[k + 1])
-          << "known disagreement " << id << " carries no value its evidence predicts";
-      EXPECT_FALSE(json_string(json, "reason", expected, starts[k + 1]).empty())
-          << "known disagreement " << id << " gives no reason for its expectation's tolerance";
+  for (const auto [begin, end] : {std::pair{std::size_t{0}, hard_at}, std::pair{hard_at, json.size()}}) {
+    std::vector<std::size_t> starts;  // where each check's object begins: its "id"
+    for (auto at = json.find("\"id\": \"", begin); at < end;
+         at = json.find("\"id\": \"", at + 1)) {
+      starts.push_back(at);
+    }
+    const auto total = json.find("\"total\": ", begin);
+    ASSERT_LT(total, end) << "no summary in the catalogue's JSON:\n" << json;
+    ASSERT_EQ(starts.size(), std::stoul(json.substr(total + 9))) << "checks in the JSON";
+    starts.push_back(begin == 0 ? hard_at : end);
+    for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
+      const auto field = [&](const char* key) {
+        return json_string(json, key, starts[k], starts[k + 1]);
+      };
+      const std::string id = field("id");
+      EXPECT_TRUE(defined.contains(field("requirement")))
+          << "check " << id << " names requirement '" << field("requirement")
+          << "', not defined in requirements/";
+      EXPECT_TRUE(ids.insert(id).second) << "check ID " << id << " is used twice";
+      EXPECT_FALSE(field("source").empty()) << "check " << id << " has no source in the thesis";
+      EXPECT_FALSE(field("tolerance_reason").empty())
+          << "check " << id << " gives no reason for its tolerance";
+      if (field("verdict") == flexb::verify::to_string(flexb::verify::Verdict::known_disagreement)) {
+        EXPECT_FALSE(field("evidence").empty()) << "known disagreement " << id << " has no evidence";
+        const auto expected = json.find("\"expected\": {", starts[k]);
+        ASSERT_TRUE(expected < starts[k + 1])
+            << "known disagreement " << id << " carries no value its evidence predicts";
+        EXPECT_FALSE(json_string(json, "reason", expected, starts[k + 1]).empty())
+            << "known disagreement " << id << " gives no reason for its expectation's tolerance";
+      }
     }
   }
 }

@@ -147,8 +147,8 @@ TEST(FlexbCommand, VerifyPrintsEveryCheck) {
   EXPECT_EQ(run_flexb({"verify", "--chapter", "7"}).status, 2) << "the thesis has no Ch. 7";
 }
 
-// @req R-CLI-4 R-CLI-5
-// verify --json --report DIR: the whole catalogue once — every chapter's checks in the JSON
+// @req R-CLI-4 R-CLI-5 R-HARD-1 R-HARD-2
+// verify --json --short --report DIR: the whole catalogue once — every chapter's checks in the JSON
 // with the summary and version, and the auditors' Markdown report (and the plot's data) written
 // atomically; exit status 0 exactly when no check fails. The binary is run once per test run,
 // by the CTest fixture verify_report (tests/flexb/verify_report.cmake: minutes under ASan); this
@@ -168,7 +168,26 @@ TEST(FlexbCommand, VerifyWritesTheReport) {
        {"\"C3", "\"TableC1/", "\"T5.1/n10/U1\"", "\"T5.14/n10\"", "\"W1982/Omega5/in-plane1\""}) {
     EXPECT_TRUE(contains(r.out, id)) << "no check " << id << " in the JSON";
   }
-  EXPECT_EQ(r.status == 0, contains(r.out, "\"fail\": 0")) << r.out.substr(r.out.size() - 400);
+  // The hard cases' short forms follow the catalogue (verify --short --report): every case's
+  // row, its figures and a summary of its own; exit 0 only when neither summary has a failure.
+  for (const char* id : {"\"hard/extrusion-parabolic\"", "\"hard/annihilation\"",
+                         "\"hard/divergence\"", "\"hard/negative-damping\"",
+                         "\"hard/coalescence\""}) {
+    EXPECT_TRUE(contains(r.out, id)) << "no hard case " << id << " in the JSON";
+  }
+  EXPECT_TRUE(contains(r.out, "\"hard\": {")) << r.out.substr(r.out.size() - 400);
+  EXPECT_TRUE(contains(r.out, "\"hard/retraction-short-length\""));
+  EXPECT_TRUE(contains(r.out, "\"form\": \"short\""));
+  // Every hard case passes in its short form: the suite's own summary counts no failure.
+  const std::size_t hard_at = r.out.find("\"hard\": {");
+  ASSERT_NE(hard_at, std::string::npos);
+  EXPECT_NE(r.out.find("\"fail\": 0", hard_at), std::string::npos) << r.out.substr(hard_at);
+  std::size_t passing_summaries = 0;
+  for (auto at = r.out.find("\"fail\": 0"); at != std::string::npos;
+       at = r.out.find("\"fail\": 0", at + 1)) {
+    ++passing_summaries;
+  }
+  EXPECT_EQ(r.status == 0, passing_summaries == 2) << r.out.substr(r.out.size() - 400);
   const std::string md = flexb::testing::slurp(dir / "report.md");
   EXPECT_TRUE(contains(md, "# flexb verification report")) << md;
   EXPECT_TRUE(contains(md, "- Build: flexb 0.1.0"));
@@ -178,6 +197,9 @@ TEST(FlexbCommand, VerifyWritesTheReport) {
   EXPECT_TRUE(contains(md, " outside with evidence (listed below)")) << "the headline";
   EXPECT_TRUE(contains(md, "## Published values (")) << md.substr(0, 2000);
   EXPECT_TRUE(contains(md, "## Internal criteria ("));
+  EXPECT_TRUE(contains(md, "## Hard cases (")) << "the hard cases' section";
+  EXPECT_TRUE(contains(md, "| hard/annihilation | R-INT-11 | ")) << "a hard case's row";
+  EXPECT_TRUE(fs::exists(dir / "hard-cases.csv"));
   EXPECT_TRUE(contains(md, "## Sources"));
   EXPECT_TRUE(contains(md, "[^1]: ")) << "tolerance reasons as footnotes";
   EXPECT_TRUE(contains(md, "Blevins")) << "every source a citation";

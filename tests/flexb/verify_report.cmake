@@ -8,7 +8,7 @@
 # Usage: cmake -DFLEXB_EXE=<flexb> -DDIR=<report dir> -P verify_report.cmake
 file(REMOVE_RECURSE "${DIR}")
 file(REMOVE "${DIR}.json" "${DIR}.status" "${DIR}.err")
-execute_process(COMMAND "${FLEXB_EXE}" verify --json --report "${DIR}"
+execute_process(COMMAND "${FLEXB_EXE}" verify --json --short --report "${DIR}"
                 OUTPUT_FILE "${DIR}.json" ERROR_FILE "${DIR}.err" RESULT_VARIABLE status)
 file(READ "${DIR}.err" err)
 message(STATUS "flexb verify --json --report ${DIR}: exit status ${status}\n${err}")

@@ -1,1 +1,1 @@
-flexb_test(NAME test_verification_catalogue SOURCES test_check.cpp USES verification_catalogue)
+flexb_test(NAME test_verification_catalogue SOURCES test_check.cpp test_hard.cpp USES verification_catalogue)
