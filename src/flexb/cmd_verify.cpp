@@ -373,8 +373,8 @@ int hard_failures(const std::vector<verify::HardCase>& rows) {
 
 std::string hard_summary_line(const std::vector<verify::HardCase>& rows, const bool short_form) {
   const int fail = hard_failures(rows);
-  return std::to_string(rows.size()) + " hard cases (" + (short_form ? "short" : "full") +
-         " form): " + std::to_string(static_cast<int>(rows.size()) - fail) + " pass, " +
+  return std::to_string(rows.size()) + " hard cases, " + (short_form ? "short" : "full") +
+         " form: " + std::to_string(static_cast<int>(rows.size()) - fail) + " pass, " +
          std::to_string(fail) + " fail";
 }
 
@@ -455,7 +455,7 @@ void write_hard_csv(const std::vector<verify::HardCase>& rows, const std::filesy
 /// The report's section of the hard cases.
 void write_hard_section(const std::vector<verify::HardCase>& rows, const bool short_form,
                         Footnotes& notes, std::ostream& md) {
-  md << "\n## Hard cases (" << hard_summary_line(rows, short_form) << ")\n\n"
+  md << "\n## Hard cases\n\n**" << hard_summary_line(rows, short_form) << ".**\n\n"
      << "The cases that must stay numerically stable (requirements/SRS.md Sec. 4.5) and each "
         "class of numerical defect fixed before, re-run (requirements/functional/hard.md). "
         "Steps, error estimate and time reached are the run's (\"-\": no time integration; a "

@@ -15,6 +15,8 @@
 #include "verification_catalogue/beam_data.hpp"
 #include "verification_catalogue/check.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
@@ -89,6 +91,20 @@ struct RunResult {
   double max_tip_deviation = 0.0;  ///< max |y_tip(t) − y_tip(t_start)|, m
   double max_abs_tip = 0.0;    ///< m
   std::vector<double> tip_crossings;  ///< times of the tip's zero crossings (for periods), s
+};
+
+/// A balance over a run's rows (the invariants of Sec. 2.2): max |LHS − RHS| and the range of
+/// the reference side; relative() = max_difference / range (+inf for a constant reference).
+struct BalanceGap {
+  double max_difference = 0.0;
+  double lo = HUGE_VAL;
+  double hi = -HUGE_VAL;
+  void add(const double lhs, const double reference) {
+    max_difference = std::max(max_difference, std::abs(lhs - reference));
+    lo = std::min(lo, reference);
+    hi = std::max(hi, reference);
+  }
+  [[nodiscard]] double relative() const { return hi > lo ? max_difference / (hi - lo) : HUGE_VAL; }
 };
 
 /// The options of the thesis's jerk-adaptive Newmark (App. C: α = 1/4, δ = 1/2, Δt_0 = 1e-6 s,

@@ -99,19 +99,6 @@ HardCase similarity_extrusion(const HardForm form) {
              &r.summary);
 }
 
-/// Max |LHS − RHS| over the range of the right-hand side, over a run's rows.
-struct Gap {
-  double worst = 0.0;
-  double lo = HUGE_VAL;
-  double hi = -HUGE_VAL;
-  void add(const double lhs, const double rhs) {
-    worst = std::max(worst, std::abs(lhs - rhs));
-    lo = std::min(lo, rhs);
-    hi = std::max(hi, rhs);
-  }
-  [[nodiscard]] double relative() const { return hi > lo ? worst / (hi - lo) : HUGE_VAL; }
-};
-
 /// 10 m/s and 1 g (L = 0.5 + 10t + 9.81t²/2, 10 elements, acceleration field, constant
 /// Δt = 1e-4 s): the invariants (4.6) and (2.42) balance (Sec. 4.1.3).
 std::vector<HardCase> fast_extrusion(const HardForm form) {
@@ -124,8 +111,8 @@ std::vector<HardCase> fast_extrusion(const HardForm form) {
   o.control = integ::StepControl::constant;
   o.dt = 1e-4;
   o.output_interval = 1e-3;
-  Gap tangential;
-  Gap hamiltonian;
+  BalanceGap tangential;
+  BalanceGap hamiltonian;
   const RunResult r = run_case(c, o, [&](const RunRow& x) {
     const auto& s = x.sample.state;
     const inv::StateView v{s.t, s.y, s.v, s.a};
@@ -180,13 +167,12 @@ HardCase stiff_envelope(const HardForm form) {
       integ::integrate(system, y0, la::zeros(model.n_dofs()), o, [](const integ::Sample&) {});
   const bool done = s.status == integ::Status::completed;
   return row(compare("hard/stiff-envelope", "R-NEST-3", "Sec. 4.3, Figs. 4.22, 4.23",
-                     "smallest accepted step (s), 24 DOFs, error control 1e-4", 1e-3,
-                     done ? std::min(s.dt_min_after_start, 1e-3) : 0.0, 1e-3 - 1e-6,
-                     "the step stays above 1e-6 s: the thesis's adaptive step collapsed by "
-                     "orders of magnitude and fell back to a constant step"),
-             "completes to " + g(o.t_end) +
-                 " s with no step below 1e-6 s",
-             &s);
+                     "min(Δt_min / 1e-6 s, 1), 24 DOFs, error control 1e-4 (Δt_min = " +
+                         g(s.dt_min_after_start) + " s)",
+                     1.0, done ? std::min(s.dt_min_after_start / 1e-6, 1.0) : 0.0, 0.0,
+                     "a bound: the thesis's adaptive step collapsed by orders of magnitude and "
+                     "it fell back to a constant step"),
+             "completes to " + g(o.t_end) + " s with no step below 1e-6 s", &s);
 }
 
 /// Test case 1's beam retracting at 0.1145 m/s from 0.02 m towards a very short length:
@@ -212,15 +198,14 @@ HardCase retraction(const HardForm form) {
   const double gain = done && r.summary.observable_start > 0.0
                           ? r.summary.observable_end / r.summary.observable_start
                           : 0.0;
-  return row(compare("hard/retraction-short-length",
-                     "R-HARD-2", "Sec. 4.1.2, Figs. 4.9, 4.10 (retraction)",
-                     "min(E_end/E_start, 2), 0.02 m to " + g(L_end * 1e3) +
-                         " mm",
-                     2.0, std::min(gain, 2.0), 1.0 - 1e-12,
-                     "retraction feeds energy in (E_end > E_start): any value above 1 passes; "
-                     "an annihilated or blown-up run does not"),
-             "Newmark with error control (1e-2) completes and the energy rises",
-             &r.summary);
+  return row(compare("hard/retraction-short-length", "R-HARD-2",
+                     "Sec. 4.1.2, Figs. 4.9, 4.10 (retraction)",
+                     "min(E_end/E_start, 1), 0.02 m to " + g(L_end * 1e3) + " mm (E_end/E_start = " +
+                         g(gain) + ")",
+                     1.0, std::min(gain, 1.0), 0.0,
+                     "a bound: retraction feeds energy in (E_end > E_start); an annihilated or "
+                     "blown-up run stays below"),
+             "Newmark with error control (1e-2) completes and the energy rises", &r.summary);
 }
 
 /// The same retraction under generalised-α ρ∞ = 0: the error rule accepts steps that
@@ -260,12 +245,13 @@ HardCase divergence(const HardForm form) {
   o.output_interval = 1e-2;
   const RunResult r = run_case(c, o);
   const bool done = r.summary.status == integ::Status::completed;
-  const double ratio = done ? std::min(r.max_abs_tip / std::abs(r.tip_start), 4.0) : 0.0;
+  const double ratio = done ? r.max_abs_tip / std::abs(r.tip_start) : 0.0;
   return row(compare("hard/divergence", "R-RUN-6", "App. F, L = 0.2 + t",
                      "min(max|tip| / |tip(0)|, 4), completed to 14 s, " + std::to_string(c.elements) +
-                         " elements, J_cr = " + g(o.jerk_critical),
-                     4.0, ratio, 0.0,
-                     "the run must complete and its tip pass 4 × the initial 0.024 m"),
+                         " elements, J_cr = " + g(o.jerk_critical) + " (max|tip| / |tip(0)| = " +
+                         g(ratio) + ")",
+                     4.0, std::min(ratio, 4.0), 0.0,
+                     "a bound: the run must complete and its tip pass 4 × the initial 0.024 m"),
              "completes through the divergence (growth is physics, not a failure) with the "
              "tip past 4 × its initial deflection",
              &r.summary);

@@ -197,7 +197,7 @@ TEST(FlexbCommand, VerifyWritesTheReport) {
   EXPECT_TRUE(contains(md, " outside with evidence (listed below)")) << "the headline";
   EXPECT_TRUE(contains(md, "## Published values (")) << md.substr(0, 2000);
   EXPECT_TRUE(contains(md, "## Internal criteria ("));
-  EXPECT_TRUE(contains(md, "## Hard cases (")) << "the hard cases' section";
+  EXPECT_TRUE(contains(md, "## Hard cases\n\n**")) << "the hard cases' section";
   EXPECT_TRUE(contains(md, "| hard/annihilation | R-INT-11 | ")) << "a hard case's row";
   EXPECT_TRUE(fs::exists(dir / "hard-cases.csv"));
   EXPECT_TRUE(contains(md, "## Sources"));

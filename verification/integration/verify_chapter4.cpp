@@ -33,17 +33,7 @@ using flexb::testing::observed_order;
 namespace {
 
 /// Max |LHS − RHS| and the range of the reference side over a run's rows.
-struct BalanceStats {
-  double max_difference = 0.0;
-  double lo = HUGE_VAL;
-  double hi = -HUGE_VAL;
-  void add(const double lhs, const double reference) {
-    max_difference = std::max(max_difference, std::abs(lhs - reference));
-    lo = std::min(lo, reference);
-    hi = std::max(hi, reference);
-  }
-  [[nodiscard]] double relative() const { return max_difference / (hi - lo); }
-};
+using BalanceStats = verify::BalanceGap;
 
 struct Balances {
   BalanceStats tangential;       // (4.6)
