@@ -632,7 +632,8 @@ TEST(VerificationCatalogue, EveryCheckNamesADefinedRequirementAndItsEvidence) {
   const std::size_t hard_at = std::min(json.find("\"hard\": {"), json.size());
   ASSERT_LT(hard_at, json.size()) << "no hard cases in the report's JSON (verify --report)";
   std::set<std::string> ids;
-  for (const auto [begin, end] : {std::pair{std::size_t{0}, hard_at}, std::pair{hard_at, json.size()}}) {
+  for (const auto& [begin, end] :
+       {std::pair{std::size_t{0}, hard_at}, std::pair{hard_at, json.size()}}) {
     std::vector<std::size_t> starts;  // where each check's object begins: its "id"
     for (auto at = json.find("\"id\": \"", begin); at < end;
          at = json.find("\"id\": \"", at + 1)) {

@@ -133,7 +133,7 @@ TEST(FlexbCommand, SceneCheckPrintsTheResolvedScene) {
   EXPECT_FALSE(contains(p.out, "derived"));
 }
 
-// @req R-CLI-4
+// @req R-CLI-4 R-HARD-1
 // verify prints one line per check and a summary; exit status 0 when none fails. The text form
 // on chapter 3 alone (--chapter: a second); the whole catalogue is run once, below.
 TEST(FlexbCommand, VerifyPrintsEveryCheck) {
@@ -145,6 +145,8 @@ TEST(FlexbCommand, VerifyPrintsEveryCheck) {
   EXPECT_FALSE(contains(r.out, "T5.1/")) << "--chapter 3 lists no chapter 5 check";
   EXPECT_EQ(r.status == 0, contains(r.out, " 0 fail")) << "exit 1 exactly when a check fails";
   EXPECT_EQ(run_flexb({"verify", "--chapter", "7"}).status, 2) << "the thesis has no Ch. 7";
+  EXPECT_EQ(run_flexb({"verify", "--hard", "--chapter", "3"}).status, 2)
+      << "--hard is the suite alone, not a chapter's checks";
 }
 
 // @req R-CLI-4 R-CLI-5 R-HARD-1 R-HARD-2

@@ -63,7 +63,7 @@ TEST(VerificationCheck, KnownDisagreementMustBeWhereItsEvidencePutsIt) {
 // @req R-VER-1
 // checks_of_chapter(3) is chapter 3's list; a chapter without published values is refused.
 // all_checks() (every chapter in order) costs the whole catalogue: it is computed once per test
-// run, by `flexb verify --json --report` in the CTest fixture verify_report (tests/flexb), whose
+// run, by `flexb verify --json --short --report` in the CTest fixture verify_report (tests/flexb), whose
 // output FlexbCommand.VerifyWritesTheReport (chapters 3 to 6 in it) and the content rules
 // of tests/documents (NFR-TRACE-7) read.
 TEST(VerificationCheck, ChaptersOfTheCatalogue) {
