@@ -622,11 +622,14 @@ Registration register_verify(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "verify",
       "Reproduce the thesis's published values: one line per check (case, quantity, published, "
-      "computed, tolerance, verdict); exit status 1 if any check fails");
+      "computed, tolerance, verdict); --hard: the hard-case suite, one row per case (case, "
+      "requirement, steps, error estimate, time reached, status, measured, verdict); exit "
+      "status 1 if any check or case fails");
   auto opts = std::make_shared<VerifyOptions>();
   cmd->add_flag("--json", opts->json, "Print the checks as one JSON object");
   cmd->add_option("--report", opts->report,
-                  "Write a Markdown verification report with its plot into this directory");
+                  "Write a Markdown verification report with its plot into this directory "
+                  "(without --chapter: with the hard-case suite, its section and hard-cases.csv)");
   auto* chapter = cmd->add_option("--chapter", opts->chapter,
                   "Only the checks of this chapter of the thesis: 3 (element, frequencies), 4 "
                   "(time integration runs, App. C), 5 (stability tables, App. F, G), 6 (the rotating "
