@@ -66,15 +66,6 @@ struct Tableau {
   }
 };
 
-/// The rows [first, last] of column j within the half-bandwidth b of an n×n matrix.
-struct Rows {
-  la::Index first;
-  la::Index last;
-};
-Rows rows_of(const la::Index j, const la::Index n, const la::Index b) {
-  return {std::max<la::Index>(0, j - b), std::min<la::Index>(n - 1, j + b)};
-}
-
 /// One Radau IIA step and its error estimate; storage sized once.
 class RadauStep {
 public:
@@ -133,7 +124,7 @@ private:
   bool assemble(const State& s, const double h) {
     double sum = 0.0;  // NaN or inf when an entry is
     for (la::Index j = 0; j < n_; ++j) {
-      const Rows r = rows_of(j, n_, b_);
+      const BandRows r = band_rows(j, n_, b_);
       for (la::Index k = r.first; k <= r.last; ++k) {
         for (std::size_t i = 0; i < 3; ++i) {
           const double mk = m_[i].M(k, j);
@@ -188,7 +179,7 @@ private:
     }
     const dyn::SystemMatrices& m = m_[2];
     for (la::Index j = 0; j < n_; ++j) {
-      const Rows r = rows_of(j, n_, b_);
+      const BandRows r = band_rows(j, n_, b_);
       for (la::Index k = r.first; k <= r.last; ++k) {
         e_(k, j) = m.M(k, j) + g * m.C(k, j) + g * g * m.K(k, j);
       }
@@ -384,12 +375,7 @@ private:
     if (!stepped(step_.step(current_, h, trial_), h)) {
       return false;
     }
-    if (clipped) {
-      trial_.t = o_.t_end;
-    } else if (!control_.adaptive()) {
-      trial_.t = o_.t_start + static_cast<double>(summary_.steps + 1) * h;
-    }
-    if (stalled(h)) {
+    if (!place_trial(h, clipped, control_.adaptive())) {
       return false;
     }
     const double y_norm = trial_.y.cwiseAbs().maxCoeff();
@@ -399,12 +385,8 @@ private:
       ++summary_.rejected;
       return !collapsed(control_.proposed(), kRule);
     }
-    ++summary_.steps;
-    stats_.accept(h, clipped, verdict.at_growth_limit, err, y_norm);
-    const bool at_end = o_.t_end - trial_.t <= eps_t_;
-    output_.accepted(current_, trial_, h, err, summary_.steps, at_end);
-    std::swap(current_, trial_);
-    if (!at_end && grew_past_bound(y_norm)) {
+    bool at_end = false;
+    if (!accept(output_, Accepted{h, clipped, verdict.at_growth_limit, err, y_norm}, at_end)) {
       return false;
     }
     return at_end || !control_.adaptive() || !collapsed(control_.proposed(), kRule);

@@ -118,6 +118,15 @@ bool RunCore::stalled(const double h) {
   return true;
 }
 
+bool RunCore::place_trial(const double h, const bool clipped, const bool adaptive) {
+  if (clipped) {
+    trial_.t = o_.t_end;
+  } else if (!adaptive) {
+    trial_.t = o_.t_start + static_cast<double>(summary_.steps + 1) * h;
+  }
+  return !stalled(h);
+}
+
 bool RunCore::collapsed(const double dt, const std::string_view rule) {
   if (dt >= dt_floor_) {
     return false;

@@ -14,6 +14,7 @@
 #include <ctime>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace flexb::integ::detail {
 
@@ -56,6 +57,32 @@ public:
   bool grew_past_bound(double y_norm);
   /// True (with the status time_stalled) when trial_.t is not after current_.t.
   bool stalled(double h);
+  /// Sets the trial step's end time: t_end for the last (clipped) step, t_0 + (n+1)h for a
+  /// constant step (no sum of n steps accumulating round-off), else t_n + h as the step set it.
+  /// False (with the status time_stalled) when that time is not after t_n.
+  bool place_trial(double h, bool clipped, bool adaptive);
+
+  /// What the rule knew of an accepted step of size h (s).
+  struct Accepted {
+    double h;
+    bool clipped;
+    bool at_growth_limit;
+    double err;     ///< relative error estimate of the step
+    double y_norm;  ///< max |Y| of the new state
+  };
+  /// An accepted step: counted, given to the output (Recorder or Radau's dense output, each
+  /// with accepted(before, after, h, error, steps, at_end)) and made the current state.
+  /// at_end: the step reached t_end. False (with the status) when the run stops here because
+  /// the state grew past max_growth.
+  template <class Output>
+  bool accept(Output& output, const Accepted& a, bool& at_end) {
+    ++summary_.steps;
+    stats_.accept(a.h, a.clipped, a.at_growth_limit, a.err, a.y_norm);
+    at_end = o_.t_end - trial_.t <= eps_t_;
+    output.accepted(current_, trial_, a.h, a.err, summary_.steps, at_end);
+    std::swap(current_, trial_);
+    return at_end || !grew_past_bound(a.y_norm);
+  }
   /// True (with the status) when the rule's next step dt is below the floor.
   bool collapsed(double dt, std::string_view rule);
   /// The summary: the statistics (when started), the rows, the observable at the end.

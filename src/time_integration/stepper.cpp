@@ -86,15 +86,6 @@ Family family(const Options& o) {
 
 namespace {
 
-/// The rows [first, last] of column j within the half-bandwidth b of an n×n matrix.
-struct BandRows {
-  la::Index first;
-  la::Index last;
-};
-BandRows band_rows(const la::Index j, const la::Index n, const la::Index b) {
-  return {std::max<la::Index>(0, j - b), std::min<la::Index>(n - 1, j + b)};
-}
-
 /// The coefficients of the step's equilibrium: S = c_m M + c_c C + c_k K and
 /// rhs = F − M a_w − C v_w − K y_w (a_w = α_m Ÿ_n, v_w, y_w the weighted predictors).
 struct Effective {

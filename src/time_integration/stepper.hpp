@@ -7,6 +7,7 @@
 #include "linear_solvers/linear_solvers.hpp"
 #include "time_integration/time_integration.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace flexb::integ::detail {
@@ -23,6 +24,15 @@ struct Family {
 [[nodiscard]] Family family(const Options& o);
 
 enum class StepResult { ok, singular, non_finite, system_failure };
+
+/// The rows [first, last] of column j within the half-bandwidth b of an n×n matrix.
+struct BandRows {
+  la::Index first;
+  la::Index last;
+};
+[[nodiscard]] inline BandRows band_rows(const la::Index j, const la::Index n, const la::Index b) {
+  return {std::max<la::Index>(0, j - b), std::min<la::Index>(n - 1, j + b)};
+}
 
 /// One step of the family from (t, y, v, a) with step h into (y1, v1, a1).
 /// Hot path (NFR-INT-1): every work array is sized once in the constructor; a step allocates

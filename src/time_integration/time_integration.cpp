@@ -211,14 +211,7 @@ private:
     if (!stepped(stepper_->step(current_, h, trial_), h)) {
       return false;
     }
-    // The step's end time: t_end for the last step, t_0 + (n+1)Δt for a constant step (no sum
-    // of n steps accumulating round-off), t_n + h otherwise.
-    if (clipped) {
-      trial_.t = o_.t_end;
-    } else if (!controller_->adaptive()) {
-      trial_.t = o_.t_start + static_cast<double>(summary_.steps + 1) * h;
-    }
-    if (stalled(h)) {
+    if (!place_trial(h, clipped, controller_->adaptive())) {
       return false;
     }
     // Zienkiewicz–Xie: e = (β − 1/6) Δt² (Ÿ_{n+1} − Ÿ_n), relative to S.
@@ -233,12 +226,8 @@ private:
     if (controller_->adaptive() && unresolved(h)) {
       return false;
     }
-    ++summary_.steps;
-    stats_.accept(h, clipped, verdict.at_growth_limit, err, y_norm);
-    const bool at_end = o_.t_end - trial_.t <= eps_t_;
-    recorder_.accepted(current_, trial_, h, err, summary_.steps, at_end);
-    std::swap(current_, trial_);
-    if (!at_end && grew_past_bound(y_norm)) {
+    bool at_end = false;
+    if (!accept(recorder_, Accepted{h, clipped, verdict.at_growth_limit, err, y_norm}, at_end)) {
       return false;
     }
     return at_end || !controller_->adaptive() ||

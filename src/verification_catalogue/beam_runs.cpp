@@ -8,7 +8,9 @@
 #include "stability_analysis/families.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -326,6 +328,13 @@ BeamCase yuh_young_simulation(const int k, const bool damped, const int elements
   c.tip_deflection = 0.024;
   c.t_end = tau;  // App. C Table 1: steps × Δt_avg = τ
   return c;
+}
+
+std::string significant(const double x, const int digits) {
+  FLEXB_ASSERT(digits >= 1 && digits <= 17);
+  std::array<char, 32> buffer{};
+  (void)std::snprintf(buffer.data(), buffer.size(), "%.*g", digits, x);
+  return buffer.data();
 }
 
 }  // namespace flexb::verify

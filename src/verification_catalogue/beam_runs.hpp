@@ -174,4 +174,8 @@ struct WorkAtError {
 /// all_checks(), after chapter4_checks().
 [[nodiscard]] std::vector<Check> chapter4_long_checks();
 
+/// x to `digits` significant digits in printf's %g form ("38.8", "0.015"), for a check's text.
+/// Pre: 1 ≤ digits ≤ 17 (assertion).
+[[nodiscard]] std::string significant(double x, int digits);
+
 }  // namespace flexb::verify

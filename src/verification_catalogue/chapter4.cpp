@@ -32,11 +32,7 @@ namespace flexb::verify {
 namespace {
 
 /// Two significant digits (for a quantity's text).
-std::string short_value(const double x) {
-  std::array<char, 32> buffer{};
-  (void)std::snprintf(buffer.data(), buffer.size(), "%.2g", x);
-  return buffer.data();
-}
+std::string short_value(const double x) { return significant(x, 2); }
 
 /// Max tip error of a run against the reference, plus the reference's own error estimate (so
 /// that an unconverged reference cannot make a run look accurate).

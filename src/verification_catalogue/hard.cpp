@@ -30,12 +30,8 @@ namespace flexb::verify {
 
 namespace {
 
-/// A number in its shortest %g form ("38.8", "0.015").
-std::string g(const double x) {
-  std::array<char, 32> buffer{};
-  (void)std::snprintf(buffer.data(), buffer.size(), "%g", x);
-  return buffer.data();
-}
+/// A number in printf's %g form (6 significant digits: "38.8", "0.015").
+std::string g(const double x) { return significant(x, 6); }
 
 /// "success" or "numerical issue": an analysis's status in a row.
 std::string analysis_status(const la::Status s) {
