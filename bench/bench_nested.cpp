@@ -125,16 +125,17 @@ void BM_NestedStep24(benchmark::State& state) {
       static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-/// The CPU time (s) of the constant step whose error equals `target` (m), interpolated in
-/// (log error, log CPU) between the two steps of 16 ms · 2^(−k/4) that bracket it; 0 when
+/// The CPU time (s) of `method`'s constant step whose error equals `target` (m), interpolated
+/// in (log error, log CPU) between the two steps of 16 ms · 2^(−k/4) that bracket it; NaN when
 /// none of them reaches it.
 double constant_cpu_at(const db::Model& model, const std::vector<double>& reference,
-                       const double target) {
+                       const double target, const integ::Method method) {
   double previous_error = 0.0;
   double previous_cpu = 0.0;
   for (int k = 0; k <= 40; ++k) {
-    const Sampled c = sampled_run(
-        model, options(integ::StepControl::constant, 16e-3 * std::pow(2.0, -0.25 * k)));
+    integ::Options o = options(integ::StepControl::constant, 16e-3 * std::pow(2.0, -0.25 * k));
+    o.method = method;
+    const Sampled c = sampled_run(model, o);
     const double err = max_difference(c.y, reference);
     if (err <= target) {
       if (k == 0) {
@@ -146,14 +147,22 @@ double constant_cpu_at(const db::Model& model, const std::vector<double>& refere
     previous_error = err;
     previous_cpu = c.cpu;
   }
-  return 0.0;
+  return NAN;
+}
+
+/// The cheaper of Newmark's and Radau IIA's constant steps at equal error (s).
+double best_constant_cpu_at(const db::Model& model, const std::vector<double>& reference,
+                            const double target) {
+  return std::fmin(constant_cpu_at(model, reference, target, integ::Method::newmark),
+                   constant_cpu_at(model, reference, target, integ::Method::radau_iia));
 }
 
 // The hard case (Sec. 4.3): the stiff envelope with the thesis's damping (5.13), both tips
-// deflected 0.024 m at t = 0. Reference: Richardson extrapolation of constant steps 1e-4 and
-// 5e-5 s (its error estimate reported). The error-controlled runs at tolerances 1e-3 and 1e-4
-// against the constant step of equal accuracy (constant_cpu_at). Counters per tolerance: the
-// error (m), the CPU times (s) and ratio = error-controlled / constant CPU time.
+// deflected 0.024 m at t = 0. Reference: Richardson extrapolation of Newmark constant steps 1e-4
+// and 5e-5 s (its error estimate reported). Each error-controlled run — Newmark (Zienkiewicz–Xie
+// estimate) at tolerances 1e-3 and 1e-4, Radau IIA at 1e-3, 1e-4, 1e-5 — against the cheapest
+// constant step of equal error (Newmark's or Radau IIA's, best_constant_cpu_at). Counters per
+// run: the error (m), the CPU times (s), ratio = error-controlled / constant CPU time.
 void BM_NestedStiffEqualAccuracy(benchmark::State& state) {
   const db::Model model = stiff_nested(true);
   const Sampled fine = sampled_run(model, options(integ::StepControl::constant, 5e-5));
@@ -162,21 +171,32 @@ void BM_NestedStiffEqualAccuracy(benchmark::State& state) {
   for (std::size_t i = 0; i < reference.size(); ++i) {
     reference[i] = (4.0 * fine.y[i] - coarse.y[i]) / 3.0;
   }
-  const std::array<double, 2> tolerances{1e-3, 1e-4};
-  std::array<double, 2> error_m{};
-  std::array<double, 2> error_cpu{};
-  std::array<double, 2> constant_cpu{};
+  struct Case {
+    const char* tag;
+    integ::Method method;
+    double tolerance;
+  };
+  const std::array<Case, 5> cases{{{"_tol1e-3", integ::Method::newmark, 1e-3},
+                                   {"_tol1e-4", integ::Method::newmark, 1e-4},
+                                   {"_radau_tol1e-3", integ::Method::radau_iia, 1e-3},
+                                   {"_radau_tol1e-4", integ::Method::radau_iia, 1e-4},
+                                   {"_radau_tol1e-5", integ::Method::radau_iia, 1e-5}}};
+  std::array<double, cases.size()> error_m{};
+  std::array<double, cases.size()> error_cpu{};
+  std::array<double, cases.size()> constant_cpu{};
   for (auto _ : state) {
-    for (std::size_t i = 0; i < tolerances.size(); ++i) {
-      const Sampled e = sampled_run(model, options(integ::StepControl::error, tolerances[i]));
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      integ::Options o = options(integ::StepControl::error, cases[i].tolerance);
+      o.method = cases[i].method;
+      const Sampled e = sampled_run(model, o);
       error_cpu[i] = e.cpu;
       error_m[i] = max_difference(e.y, reference);
-      constant_cpu[i] = constant_cpu_at(model, reference, error_m[i]);
+      constant_cpu[i] = best_constant_cpu_at(model, reference, error_m[i]);
     }
   }
   state.counters["reference_error_m"] = max_difference(fine.y, coarse.y) / 3.0;
-  for (std::size_t i = 0; i < tolerances.size(); ++i) {
-    const std::string tag = i == 0 ? "_tol1e-3" : "_tol1e-4";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string tag = cases[i].tag;
     state.counters["error_m" + tag] = error_m[i];
     state.counters["error_cpu_s" + tag] = error_cpu[i];
     state.counters["constant_cpu_s" + tag] = constant_cpu[i];

@@ -223,10 +223,11 @@ Registration register_accuracy(CLI::App& app) {
       ->check(CLI::Range(1, scene::kMaxElements));
   cmd->add_option("--methods", opts->methods,
                   "Methods (default all): newmark-constant, newmark-jerk, newmark-error, "
-                  "galpha-constant, galpha-error")
+                  "galpha-constant, galpha-error, radau-constant, radau-error")
       ->delimiter(',')
       ->check(CLI::IsMember({"newmark-constant", "newmark-jerk", "newmark-error",
-                             "galpha-constant", "galpha-error"}));
+                             "galpha-constant", "galpha-error", "radau-constant",
+                             "radau-error"}));
   cmd->add_option("--rho-inf", opts->rho_infinity, "rho_infinity of generalised-alpha (default 0.8)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--tolerances", opts->tolerances, "Tolerances per method (default 6, >= 5)")

@@ -20,12 +20,28 @@ namespace flexb::wp {
 
 namespace {
 
-constexpr std::array<Method, 5> kMethods{Method::newmark_constant, Method::newmark_jerk,
-                                         Method::newmark_error, Method::galpha_constant,
-                                         Method::galpha_error};
+constexpr std::array<Method, 7> kMethods{Method::newmark_constant, Method::newmark_jerk,
+                                         Method::newmark_error,    Method::galpha_constant,
+                                         Method::galpha_error,     Method::radau_constant,
+                                         Method::radau_error};
 
 bool is_constant(const Method m) {
-  return m == Method::newmark_constant || m == Method::galpha_constant;
+  return m == Method::newmark_constant || m == Method::galpha_constant ||
+         m == Method::radau_constant;
+}
+
+/// The time integration module's method of a study method.
+integ::Method integrator_of(const Method m) {
+  switch (m) {
+    case Method::galpha_constant:
+    case Method::galpha_error: return integ::Method::generalized_alpha;
+    case Method::radau_constant:
+    case Method::radau_error: return integ::Method::radau_iia;
+    case Method::newmark_constant:
+    case Method::newmark_jerk:
+    case Method::newmark_error: return integ::Method::newmark;
+  }
+  return integ::Method::newmark;
 }
 
 /// The tip deflection's index among the free DOFs.
@@ -115,6 +131,8 @@ std::string_view to_string(const Method method) {
     case Method::newmark_error: return "newmark-error";
     case Method::galpha_constant: return "galpha-constant";
     case Method::galpha_error: return "galpha-error";
+    case Method::radau_constant: return "radau-constant";
+    case Method::radau_error: return "radau-error";
   }
   return "?";
 }
@@ -199,13 +217,12 @@ integ::Options run_options(const StudySpec& spec, const Method method, const dou
   o.t_start = spec.t_start;
   o.t_end = spec.t_end;
   o.rho_infinity = spec.rho_infinity;
-  o.method = (method == Method::galpha_constant || method == Method::galpha_error)
-                 ? integ::Method::generalized_alpha
-                 : integ::Method::newmark;
+  o.method = integrator_of(method);
   o.dt = spec.initial_dt;
   switch (method) {
     case Method::newmark_constant:
     case Method::galpha_constant:
+    case Method::radau_constant:
       o.control = integ::StepControl::constant;
       o.dt = tolerance;
       break;
@@ -215,6 +232,7 @@ integ::Options run_options(const StudySpec& spec, const Method method, const dou
       break;
     case Method::newmark_error:
     case Method::galpha_error:
+    case Method::radau_error:
       o.control = integ::StepControl::error;
       o.tolerance = tolerance;
       break;
@@ -494,11 +512,51 @@ double equal_accuracy_step_ratio(const StudyResult& result, const int elements,
   return NAN;
 }
 
+double constant_step_cpu_at(const StudyResult& result, const int elements,
+                            const double time_error) {
+  double best = NAN;
+  if (!(time_error > 0.0)) {
+    return best;
+  }
+  const double target = std::log(time_error);
+  for (const Method m : kMethods) {
+    if (!is_constant(m)) {
+      continue;
+    }
+    const Row* previous = nullptr;
+    for (const Row& r : result.rows) {
+      if (r.method != m || r.elements != elements || r.status != integ::Status::completed ||
+          !(r.time_error > 0.0) || !(r.cpu_seconds > 0.0)) {
+        continue;
+      }
+      if (previous != nullptr) {
+        const double e0 = std::log(previous->time_error);
+        const double e1 = std::log(r.time_error);
+        if ((target - e0) * (target - e1) <= 0.0 && e0 != e1) {
+          const double w = (target - e0) / (e1 - e0);
+          const double cpu = std::exp((1.0 - w) * std::log(previous->cpu_seconds) +
+                                      w * std::log(r.cpu_seconds));
+          best = std::isnan(best) ? cpu : std::min(best, cpu);
+        }
+      }
+      previous = &r;
+    }
+  }
+  return best;
+}
+
+double cpu_versus_constant(const StudyResult& result, const Row& row) {
+  if (is_constant(row.method) || row.status != integ::Status::completed) {
+    return NAN;
+  }
+  return row.cpu_seconds / constant_step_cpu_at(result, row.elements, row.time_error);
+}
+
 std::vector<std::string> csv_columns() {
   return {"method",         "elements",  "tolerance",  "steps",      "cpu_seconds",
           "error",          "time_error", "mesh_error", "reference",  "mesh_order",
           "tolerance_kind", "rejected",  "repeats",    "dt_min",     "dt_max",
-          "estimated_error", "reference_uncertainty", "status"};
+          "estimated_error", "reference_uncertainty", "status", "cpu_vs_constant"};
 }
 
 void write_csv(const StudyResult& result, std::ostream& out) {
@@ -514,7 +572,8 @@ void write_csv(const StudyResult& result, std::ostream& out) {
     csv.row({to_string(r.method), r.elements, r.tolerance, static_cast<std::int64_t>(r.steps),
              r.cpu_seconds, r.error, r.time_error, r.mesh_error, reference, result.mesh_order,
              tolerance_kind(r.method), static_cast<std::int64_t>(r.rejected), r.repeats,
-             r.dt_min, r.dt_max, r.estimated_error, uncertainty, integ::to_string(r.status)});
+             r.dt_min, r.dt_max, r.estimated_error, uncertainty, integ::to_string(r.status),
+             cpu_versus_constant(result, r)});
   }
 }
 

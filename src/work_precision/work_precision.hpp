@@ -36,6 +36,8 @@ enum class Method {
   newmark_error,     ///< "newmark-error": Zienkiewicz–Xie local error control; relative tolerance
   galpha_constant,   ///< "galpha-constant": generalised-α (ρ∞), constant Δt; tolerance = Δt (s)
   galpha_error,      ///< "galpha-error": generalised-α with the error control; relative tolerance
+  radau_constant,    ///< "radau-constant": Radau IIA (order 5), constant Δt; tolerance = Δt (s)
+  radau_error,       ///< "radau-error": Radau IIA with its error estimate; relative tolerance
 };
 
 [[nodiscard]] std::string_view to_string(Method method);
@@ -194,9 +196,23 @@ private:
                                                Method faster, Method baseline,
                                                double baseline_tolerance);
 
+/// The CPU time (s) the cheapest constant-step method of the study (newmark-constant,
+/// galpha-constant, radau-constant) needs for a given time error (m) on n elements: along each
+/// such method's completed runs (tolerance order), cpu_seconds interpolated log–log in
+/// time_error between the two runs that bracket it; the least over those methods. NaN when
+/// none brackets it (the error is outside every constant step's range).
+[[nodiscard]] double constant_step_cpu_at(const StudyResult& result, int elements,
+                                          double time_error);
+
+/// A run's CPU time against the cheapest constant step of equal time error: row.cpu_seconds /
+/// constant_step_cpu_at(result, row.elements, row.time_error). NaN for a constant-step row, a
+/// run that did not complete, or an error outside the constant steps' range.
+[[nodiscard]] double cpu_versus_constant(const StudyResult& result, const Row& row);
+
 /// The CSV columns: the contract's (method, elements, tolerance, steps, cpu_seconds, error)
 /// first, then time_error, mesh_error, reference, mesh_order, tolerance_kind, rejected,
-/// repeats, dt_min, dt_max, estimated_error, reference_uncertainty, status.
+/// repeats, dt_min, dt_max, estimated_error, reference_uncertainty, status, cpu_vs_constant
+/// (cpu_versus_constant; empty where NaN).
 [[nodiscard]] std::vector<std::string> csv_columns();
 
 /// Writes the rows as CSV (output module's CsvWriter) to out.

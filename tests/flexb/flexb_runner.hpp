@@ -161,14 +161,16 @@ inline std::string cut_from(const std::string& text, const std::string& marker) 
   return text.substr(0, text.find(marker));
 }
 
-/// The comma-separated cells of one CSV line.
+/// The comma-separated cells of one CSV line, an empty last cell included ("a,," → a, "", "").
 inline std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> cells;
-  std::stringstream s(line);
-  std::string c;
-  while (std::getline(s, c, ',')) {
-    cells.push_back(c);
+  std::size_t start = 0;
+  for (std::size_t comma = line.find(','); comma != std::string::npos;
+       comma = line.find(',', start)) {
+    cells.push_back(line.substr(start, comma - start));
+    start = comma + 1;
   }
+  cells.push_back(line.substr(start));
   return cells;
 }
 

@@ -48,7 +48,7 @@ bool have_matplotlib() {
 
 // @req R-ACC-2 R-ACC-1
 // The study on 2 elements: work-precision.csv with the contract's columns first, ≥ 5
-// tolerances per method and element count for each of the five methods, a summary JSON, and
+// tolerances per method and element count for each of the seven methods, a summary JSON, and
 // the plot when matplotlib is present; exit 0.
 TEST(FlexbAccuracy, WritesTheCsvTheSummaryAndThePlot) {
   const fs::path dir = work_dir("study");
@@ -77,7 +77,7 @@ TEST(FlexbAccuracy, WritesTheCsvTheSummaryAndThePlot) {
     ++per_curve[cells[0] + "/" + cells[1]];
     EXPECT_GT(std::stod(cells[5]), 0.0) << line;  // a positive total error
   }
-  EXPECT_EQ(per_curve.size(), 5U);
+  EXPECT_EQ(per_curve.size(), 7U);
   for (const auto& [curve, n] : per_curve) {
     EXPECT_GE(n, 5) << curve;
   }

@@ -91,7 +91,7 @@ TEST(WorkPrecision, StudyOfTwoMeshesErrorsFallWithTolerance) {
   spec.tolerance_offset = -1;  // one step coarser: half the steps of the adaptive runs
   const wp::StudyResult r = wp::run_study(spec);
   ASSERT_FALSE(r.reference_failed) << r.message;
-  EXPECT_EQ(r.rows.size(), 5U * 5U);
+  EXPECT_EQ(r.rows.size(), 7U * 5U);
   EXPECT_EQ(r.grid.size(), 1001U);
   EXPECT_FALSE(r.extrapolated) << "one mesh: it is its own mesh reference";
   ASSERT_EQ(r.references.size(), 1U);
@@ -123,8 +123,9 @@ TEST(WorkPrecision, StudyOfTwoMeshesErrorsFallWithTolerance) {
       }
     }
   }
-  // Most of the 20 refinements must be resolvable, or the check above says little.
-  EXPECT_GE(resolved, 15);
+  // Most of the 28 refinements (7 methods, 4 each) must be resolvable, or the check above says
+  // little: three in four, as before Radau IIA joined (15 of 20); measured 22.
+  EXPECT_GE(resolved, 21);
   std::ostringstream out;
   wp::write_csv(r, out);
   std::istringstream in(out.str());
@@ -147,7 +148,8 @@ TEST(WorkPrecision, StudyOfTwoMeshesErrorsFallWithTolerance) {
   }
   EXPECT_EQ(rows, r.rows.size());
   EXPECT_EQ(methods, (std::set<std::string>{"newmark-constant", "newmark-jerk", "newmark-error",
-                                            "galpha-constant", "galpha-error"}));
+                                            "galpha-constant", "galpha-error", "radau-constant",
+                                            "radau-error"}));
 }
 
 // @req R-ACC-1 R-ACC-3
@@ -279,6 +281,45 @@ TEST(WorkPrecision, OrderAndEqualAccuracyRatioOnSyntheticData) {
                                                        wp::Method::newmark_jerk, 1e-5)));
 }
 
+// @req R-ACC-4
+// The cheapest constant step at equal time error, on power laws (where log–log interpolation is
+// exact, so the tolerance is round-off): Newmark's constant step costs cpu = 1e-4 · e^(−1/2) s
+// (second order), Radau IIA's 4e-4 · e^(−1/5) s (fifth order); the cheaper one at each error is
+// taken; an adaptive run is measured against it; outside both ranges, NaN.
+TEST(WorkPrecision, CheapestConstantStepAtEqualAccuracy) {
+  wp::StudyResult r;
+  for (const double e : {1e-3, 1e-5, 1e-7}) {
+    r.rows.push_back({.method = wp::Method::newmark_constant, .elements = 4, .tolerance = 1.0,
+                      .steps = 10, .cpu_seconds = 1e-4 * std::pow(e, -0.5), .time_error = e});
+    r.rows.push_back({.method = wp::Method::radau_constant, .elements = 4, .tolerance = 1.0,
+                      .steps = 10, .cpu_seconds = 4e-4 * std::pow(e, -0.2), .time_error = e});
+  }
+  r.rows.push_back({.method = wp::Method::radau_error, .elements = 4, .tolerance = 1e-6,
+                    .steps = 10, .cpu_seconds = 2e-3, .time_error = 1e-6});
+  // At 1e-4: Newmark 1e-2 s, Radau 4e-4 · 10^0.8 = 2.52e-3 s, the cheaper.
+  EXPECT_TRUE(near(wp::constant_step_cpu_at(r, 4, 1e-4), 4e-4 * std::pow(1e-4, -0.2), 1e-12));
+  // At 1e-3 (the end of both ranges): Newmark 3.16e-3 s, Radau 1.59e-3 s; 2e-3 is outside both.
+  EXPECT_TRUE(near(wp::constant_step_cpu_at(r, 4, 1e-3), 4e-4 * std::pow(1e-3, -0.2), 1e-12));
+  EXPECT_TRUE(std::isnan(wp::constant_step_cpu_at(r, 4, 2e-3)));
+  EXPECT_TRUE(std::isnan(wp::constant_step_cpu_at(r, 8, 1e-4)));  // no rows of 8 elements
+  // Newmark is the cheaper where the errors are large: make Radau's constant step dearer.
+  wp::StudyResult dear = r;
+  for (wp::Row& row : dear.rows) {
+    if (row.method == wp::Method::radau_constant) {
+      row.cpu_seconds *= 100.0;
+    }
+  }
+  EXPECT_TRUE(near(wp::constant_step_cpu_at(dear, 4, 1e-4), 1e-4 * std::pow(1e-4, -0.5), 1e-12));
+  // The adaptive run: 2e-3 s against Radau's constant 4e-4 · 10^1.2 = 6.34e-3 s.
+  const wp::Row& adaptive = r.rows.back();
+  EXPECT_TRUE(near(wp::cpu_versus_constant(r, adaptive), 2e-3 / (4e-4 * std::pow(1e-6, -0.2)),
+                   1e-12));
+  EXPECT_TRUE(std::isnan(wp::cpu_versus_constant(r, r.rows[0])));  // a constant-step row
+  wp::Row failed = adaptive;
+  failed.status = flexb::integ::Status::step_collapse;
+  EXPECT_TRUE(std::isnan(wp::cpu_versus_constant(r, failed)));
+}
+
 // @req R-ACC-1 R-ACC-3
 // Names, tolerance sequences and run options.
 TEST(WorkPrecision, MethodsTolerancesAndOptions) {
@@ -311,13 +352,32 @@ TEST(WorkPrecision, MethodsTolerancesAndOptions) {
   EXPECT_EQ(ga.tolerance, 1e-6);
   EXPECT_EQ(ga.rho_infinity, 0.8);
   EXPECT_EQ(ga.dt, s.initial_dt);
-  const flexb::integ::Options nc = wp::run_options(s, wp::Method::newmark_constant, 1e-3);
-  EXPECT_EQ(nc.method, flexb::integ::Method::newmark);
-  EXPECT_EQ(nc.control, flexb::integ::StepControl::constant);
-  EXPECT_EQ(nc.dt, 1e-3);
-  const flexb::integ::Options nj = wp::run_options(s, wp::Method::newmark_jerk, 1e-4);
-  EXPECT_EQ(nj.control, flexb::integ::StepControl::jerk);
-  EXPECT_EQ(nj.jerk_critical, 1e-4);
+  // Each method's integrator, control and the field its tolerance sets (Δt, J_cr or tolerance).
+  namespace integ = flexb::integ;
+  struct Expected {
+    wp::Method study;
+    double tolerance;
+    integ::Method method;
+    integ::StepControl control;
+  };
+  for (const Expected& e : {Expected{wp::Method::newmark_constant, 1e-3, integ::Method::newmark,
+                                     integ::StepControl::constant},
+                            Expected{wp::Method::newmark_jerk, 1e-4, integ::Method::newmark,
+                                     integ::StepControl::jerk},
+                            Expected{wp::Method::radau_error, 1e-7, integ::Method::radau_iia,
+                                     integ::StepControl::error},
+                            Expected{wp::Method::radau_constant, 2e-3, integ::Method::radau_iia,
+                                     integ::StepControl::constant}}) {
+    const integ::Options o = wp::run_options(s, e.study, e.tolerance);
+    EXPECT_EQ(o.method, e.method) << wp::to_string(e.study);
+    EXPECT_EQ(o.control, e.control) << wp::to_string(e.study);
+    const double set = e.control == integ::StepControl::constant ? o.dt
+                       : e.control == integ::StepControl::jerk   ? o.jerk_critical
+                                                                 : o.tolerance;
+    EXPECT_EQ(set, e.tolerance) << wp::to_string(e.study);
+  }
+  EXPECT_EQ(wp::tolerance_kind(wp::Method::radau_constant), "dt");
+  EXPECT_EQ(wp::tolerance_kind(wp::Method::radau_error), "relative");
 
   const db::ModelSpec refined = wp::with_elements(s.model, 16);
   EXPECT_EQ(refined.regions[0].n_elements, 16);
