@@ -12,7 +12,7 @@ void read_axial(TableReader& r, const toml::table& t) {
   ax.cause = r.choice(t, "axial", "cause", kCauses).value_or(Cause::root_force);
   ax.quasi_static = r.flag(t, "axial", "quasi_static").value_or(false);
   const std::string why = "for profile = \"" + std::string(kProfiles.name(ax.profile)) + "\"";
-  const Range length = positive(kMaxLength, "m");
+  const Range length = kLengthRange;
   const Range speed = symmetric(kMaxSpeed, "m/s");
   switch (ax.profile) {
     case Profile::polynomial:
@@ -68,8 +68,13 @@ void resolve_start(TableReader& r) {
     }
   }
   const kin::AxialState s = profile.at(d.t_start);
-  if (!(s.L > 0.0)) {
-    r.fail_key("axial.L0", shortest(s.L), "L(t_start) > 0 m");
+  if (!(s.L >= kMinLength)) {
+    // The parabolic profile's L(t_start) = eta sqrt(time.start): its start is the key to change.
+    const bool parabolic = ax.profile == Profile::parabolic;
+    r.fail_key(parabolic && scene.time ? "time.start" : "axial.L0",
+               parabolic && scene.time ? shortest(scene.time->start) : shortest(s.L),
+               "L(t_start) >= " + shortest(kMinLength) + " m (axial.profile gives L(t_start) = " +
+                   shortest(s.L) + " m)");
   }
   d.L = s.L;
   d.L_dot = ax.quasi_static ? 0.0 : s.L_dot;  // the equations' L̇, L̈ (Sec. 6.7.2)

@@ -19,7 +19,7 @@ void read_stability(TableReader& r, const toml::table& t) {
   st.direction = r.choice(t, "stability", "direction", kDirections)
                      .value_or(sign < 0.0 ? Direction::retraction : Direction::extrusion);
   const double default_L = ax.profile == Profile::parabolic ? 1.0 : ax.L0;
-  st.frozen_L = r.number_in(t, "stability", "frozen_L", positive(kMaxLength, "m"), default_L);
+  st.frozen_L = r.number_in(t, "stability", "frozen_L", kLengthRange, default_L);
   scene.stability = st;
 }
 

@@ -136,6 +136,10 @@ constexpr Range symmetric(const double bound, const std::string_view unit) {
 
 // Plausible ranges (interfaces/problem_definition.md, "Data constraints").
 inline constexpr double kMaxLength = 1.0e4;     // m: longer than any deployable structure
+/// m: the shortest protruding length (axial.L0, L(time.start), stability.frozen_L). The frozen
+/// system's critical values are independent of L down to it (R-STAB-18); at 1e-300 m the
+/// stiffness EI/l³ of an element overflows to inf.
+inline constexpr double kMinLength = 1.0e-12;
 inline constexpr double kMaxSpeed = 1.0e4;      // m/s
 inline constexpr double kMaxAccel = 1.0e6;      // m/s²
 inline constexpr double kMaxTime = 1.0e6;       // s: 11.6 days of simulated time
@@ -150,6 +154,9 @@ inline constexpr double kMaxMassRatio = 1.0e4;  // tip mass / beam mass
 inline constexpr double kMaxOmega = 1.0e6;      // rad/s
 inline constexpr double kMaxAngle = 1.0e6;      // rad
 inline constexpr double kMaxForce = 1.0e9;      // N
+
+/// [kMinLength, kMaxLength] m: a protruding length.
+inline constexpr Range kLengthRange{kMinLength, kMaxLength, false, false, "m"};
 
 // ---- the keys each table may hold ----------------------------------------------------------
 

@@ -155,7 +155,7 @@ TEST(BadScenes, EveryCommandTakesSet) {
     const auto bad = run_flexb(args);
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(bad.err.find("flexb: bad scene: --set axial.L0=-1: axial.L0 = -1; expected a finite "
-                           "number in (0, 10000] m"),
+                           "number in [1e-12, 10000] m"),
               std::string::npos)
         << bad.err;
   }

@@ -73,7 +73,7 @@ TEST(SceneOverrides, ReplaceAndAdd) {
 // A bad value gets the file's message with the override as its source, no line.
 TEST(SceneOverrides, BadValueNamesTheOverride) {
   EXPECT_EQ(error_of({"axial.L0=-1"}),
-            "--set axial.L0=-1: axial.L0 = -1; expected a finite number in (0, 10000] m");
+            "--set axial.L0=-1: axial.L0 = -1; expected a finite number in [1e-12, 10000] m");
   EXPECT_EQ(error_of({"beam.elements=4.5"}),
             "--set beam.elements=4.5: beam.elements = 4.5 (a floating-point number); expected an "
             "integer in [1, 1000], written without a decimal point");

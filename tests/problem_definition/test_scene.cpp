@@ -194,8 +194,8 @@ TEST(SceneReader, ErrorsNameFileLineKeyValueAndExpectation) {
     EXPECT_EQ(e.line(), 7);
     EXPECT_EQ(e.key(), "axial.L0");
     EXPECT_EQ(e.value(), "-2");
-    EXPECT_EQ(e.expected(), "a finite number in (0, 10000] m");
-    EXPECT_STREQ(e.what(), "my.toml:7: axial.L0 = -2; expected a finite number in (0, 10000] m");
+    EXPECT_EQ(e.expected(), "a finite number in [1e-12, 10000] m");
+    EXPECT_STREQ(e.what(), "my.toml:7: axial.L0 = -2; expected a finite number in [1e-12, 10000] m");
   }
   try {
     (void)sc::read_scene("[beam\n", "syntax.toml");
