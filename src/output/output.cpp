@@ -139,6 +139,12 @@ void CsvCell::append(std::string& line) const {
     }
     return;
   }
+  if (const auto* n = std::get_if<std::int64_t>(&value_)) {
+    std::array<char, 24> buffer{};  // every digit of a count (19 and a sign at most)
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *n);
+    line.append(buffer.data(), result.ptr);
+    return;
+  }
   const std::string_view s = std::get<std::string_view>(value_);
   if (s.find_first_of(",\"\r\n") == std::string_view::npos) {
     line += s;
@@ -288,6 +294,8 @@ void Json::write(std::string& out, const int indent, const int depth) const {
     out += *b ? "true" : "false";
   } else if (const auto* x = std::get_if<double>(&value_)) {
     out += std::isfinite(*x) ? format_double(*x) : "null";
+  } else if (const auto* n = std::get_if<std::int64_t>(&value_)) {
+    out += std::to_string(*n);
   } else if (const auto* s = std::get_if<std::string>(&value_)) {
     out += json_quote(*s);
   } else if (const auto* a = std::get_if<Array>(&value_)) {

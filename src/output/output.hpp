@@ -75,12 +75,13 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 // ---- CSV ------------------------------------------------------------------------------------
 
 /// One CSV cell: a number (written by format_double; a non-finite number — a value that is
-/// not defined for the row — as an empty cell) or a text (quoted when it needs it).
+/// not defined for the row — as an empty cell), an integer (a count: all its digits, never
+/// 1e+06) or a text (quoted when it needs it).
 class CsvCell {
 public:
   CsvCell(const double x) : value_(x) {}
-  CsvCell(const int x) : value_(static_cast<double>(x)) {}
-  CsvCell(const std::int64_t x) : value_(static_cast<double>(x)) {}
+  CsvCell(const int x) : value_(std::int64_t{x}) {}
+  CsvCell(const std::int64_t x) : value_(x) {}
   CsvCell(const std::string_view s) : value_(s) {}
   CsvCell(const char* s) : value_(std::string_view(s)) {}
   CsvCell(const std::string& s) : value_(std::string_view(s)) {}
@@ -90,7 +91,7 @@ public:
   void append(std::string& line) const;
 
 private:
-  std::variant<double, std::string_view> value_;
+  std::variant<double, std::int64_t, std::string_view> value_;
 };
 
 /// A streaming CSV writer (RFC 4180): the header row at construction, then one row per call,
@@ -125,9 +126,10 @@ public:
   Json(std::nullptr_t) {}
   Json(const bool b) : value_(b) {}
   Json(const double x) : value_(x) {}
-  Json(const int x) : value_(static_cast<double>(x)) {}
-  Json(const std::int64_t x) : value_(static_cast<double>(x)) {}
-  Json(const std::size_t x) : value_(static_cast<double>(x)) {}
+  /// An integer (a count) keeps all its digits: 1000000, not 1e+06 (a double's shortest form).
+  Json(const int x) : value_(std::int64_t{x}) {}
+  Json(const std::int64_t x) : value_(x) {}
+  Json(const std::size_t x) : value_(static_cast<std::int64_t>(x)) {}
   Json(std::string s) : value_(std::move(s)) {}
   Json(const char* s) : value_(std::string(s)) {}
   Json(Array a) : value_(std::move(a)) {}
@@ -149,7 +151,8 @@ public:
 
 private:
   void write(std::string& out, int indent, int depth) const;
-  std::variant<std::nullptr_t, bool, double, std::string, Array, Object> value_{nullptr};
+  std::variant<std::nullptr_t, bool, double, std::int64_t, std::string, Array, Object> value_{
+      nullptr};
 };
 
 /// A JSON string literal with the escapes of RFC 8259 (", \, control characters).

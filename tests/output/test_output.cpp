@@ -217,6 +217,22 @@ TEST(Json, DoublesRoundTrip) {
 }
 
 // @req R-OUT-3
+// A count keeps every digit: 10⁶ as a double has the shortest form "1e+06" (what summary.json's
+// steps once read), as an integer "1000000"; 2⁶² (beyond 2⁵³, where a double would round it) is
+// exact. Exact strings: no tolerance.
+TEST(Json, CountsKeepEveryDigit) {
+  out::Json doc;
+  doc.set("i", 1000000).set("n", std::int64_t{1} << 62).set("z", std::size_t{1000000}).set(
+      "x", 1e6);
+  EXPECT_EQ(doc.dump(0),
+            "{\"i\":1000000,\"n\":4611686018427387904,\"z\":1000000,\"x\":1e+06}");
+  std::ostringstream s;
+  out::CsvWriter w(s, {"steps", "rows"});
+  w.row({std::int64_t{1000000}, 1000000});
+  EXPECT_EQ(s.str(), "steps,rows\n1000000,1000000\n");
+}
+
+// @req R-OUT-3
 // Strings are escaped (RFC 8259), objects keep insertion order, non-finite numbers are null.
 TEST(Json, EscapesAndStructure) {
   EXPECT_EQ(out::json_quote("a\"b\\c\n\t\r\b\f\x01 \xc3\xa9"),
