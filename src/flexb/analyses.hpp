@@ -5,11 +5,13 @@
 
 #include "data_base/data_base.hpp"
 #include "linear_algebra/linear_algebra.hpp"
+#include "output/output.hpp"
 #include "problem_definition/scene.hpp"
 #include "stability_analysis/families.hpp"
 #include "stability_analysis/stability_analysis.hpp"
 #include "time_integration/time_integration.hpp"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,24 @@ struct Study {
 
 /// The integration options of a scene's [time] table (no stop request).
 [[nodiscard]] integ::Options integration_options(const scene::Time& tm);
+
+/// Where write_run writes, what besides history.csv and summary.json, and its progress line.
+struct RunWriting {
+  std::filesystem::path dir;  ///< the output directory (created if needed)
+  bool invariants = false;    ///< the invariants' columns of --invariants in the history
+  bool field = false;         ///< also dir/field.csv
+  out::ProgressMode progress = out::ProgressMode::off;
+};
+
+/// The run of flexb run without its messages and plots: integrates the beam scene s (with
+/// [time]) under options and writes dir/history.csv (streamed; its last row the state where an
+/// early stop left it), dir/field.csv with w.field, then dir/summary.json — whatever the run's
+/// status. Prints nothing (the progress line only in w.progress's mode). The caller clears dir
+/// of earlier outputs and installs StopSignals (options.stop_requested reads them); flexb run
+/// and the hard case hard/outputs-clean of flexb verify call it. Throws SceneError for an
+/// initial shape the supports do not allow, out::OutputError when a file cannot be written.
+[[nodiscard]] integ::Summary write_run(const scene::Scene& s, const integ::Options& options,
+                                       const RunWriting& w);
 
 /// Y(t_start) of a beam scene: the static tip-load shape scaled to initial.tip_deflection, the
 /// first similarity mode, or rest. Throws SceneError for a shape the supports do not allow.

@@ -399,6 +399,55 @@ int finish(const RunOptions& o, const scene::Scene& s, const std::filesystem::pa
   return kSuccess;
 }
 
+}  // namespace
+
+integ::Summary write_run(const scene::Scene& s, const integ::Options& options,
+                         const RunWriting& w) {
+  const bool free_tip = s.tip.support == scene::Support::free;
+  const dyn::BeamSystem system{db::Model(scene::model_spec(s))};
+  const db::Model& model = system.model();
+  const la::Vector y0 = initial_deflection(s, model);
+  const la::Vector v0 = la::zeros(model.n_dofs());
+  const std::filesystem::path csv_path = w.dir / "history.csv";
+  out::AtomicFile history(csv_path);
+  HistoryRows rows(system, history.stream(), w.invariants, free_tip);
+  std::optional<out::AtomicFile> field_file;
+  std::optional<FieldRows> field;
+  if (w.field) {
+    field_file.emplace(w.dir / "field.csv");
+    field.emplace(model, field_file->stream());
+  }
+  rows.stats().tip_start = inv::deflection(model, y0, rows.ends().right);
+  out::Progress progress(w.progress, std::cerr);
+  progress.set_span(options.t_start, options.t_end);
+  const integ::Sink sink = [&](const integ::Sample& x) {
+    const double L = rows.write(x.state, x.dt, x.error_estimate);
+    if (field) {
+      field->write(x.state);
+    }
+    progress.update(x.state.t, L, x.dt, x.steps);
+  };
+  integ::Summary r = integ::integrate(
+      system, y0, v0, options, sink, [&rows](const integ::State& x) { return rows.energy(x); });
+  progress.finish();
+  if (r.status != integ::Status::completed && r.steps > 0 && r.final_state.t > rows.stats().last_t) {
+    // The last accepted state, where the run stopped, with the step that reached it.
+    (void)rows.write(r.final_state, r.last_dt, r.last_error);
+    if (field) {
+      field->write(r.final_state);
+    }
+  }
+  history.commit();  // the history up to where the run stopped, whatever its status
+  if (field_file) {
+    field_file->commit();
+  }
+  out::write_file_atomically(w.dir / "summary.json",
+                             summary_json(s, options, r, rows.stats()).dump() + "\n");
+  return r;
+}
+
+namespace {
+
 int run_run(const RunOptions& o) {
   const scene::Scene s = o.scene.read();
   for (const out::PlotJob& j : plot_jobs(o, std::filesystem::path(o.out) / "history.csv")) {
@@ -425,51 +474,13 @@ int run_run(const RunOptions& o) {
   for (const std::string& w : budget_warnings(s, estimate_run(s, kRunProbeAttempts))) {
     std::cerr << "flexb run: warning: " << w << "\n";
   }
-  const dyn::BeamSystem system{db::Model(scene::model_spec(s))};
-  const db::Model& model = system.model();
-  const la::Vector y0 = initial_deflection(s, model);
-  const la::Vector v0 = la::zeros(model.n_dofs());
-
   const std::filesystem::path dir(o.out);
-  const std::filesystem::path csv_path = dir / "history.csv";
   // A reused directory: what an earlier run wrote there goes first (R-OUT-7).
   (void)out::clear_outputs(dir, kRunFiles);
   const StopSignals signals;  // before the first file exists (tests wait for it)
-  out::AtomicFile history(csv_path);
-  HistoryRows rows(system, history.stream(), o.invariants, free_tip);
-  std::optional<out::AtomicFile> field_file;
-  std::optional<FieldRows> field;
-  if (o.writes_field()) {
-    field_file.emplace(dir / "field.csv");
-    field.emplace(model, field_file->stream());
-  }
-  rows.stats().tip_start = inv::deflection(model, y0, rows.ends().right);
-  out::Progress progress(o.analysis.progress(), std::cerr);
-  progress.set_span(options.t_start, options.t_end);
-  const integ::Sink sink = [&](const integ::Sample& x) {
-    const double L = rows.write(x.state, x.dt, x.error_estimate);
-    if (field) {
-      field->write(x.state);
-    }
-    progress.update(x.state.t, L, x.dt, x.steps);
-  };
-  const integ::Summary r = integ::integrate(
-      system, y0, v0, options, sink, [&rows](const integ::State& x) { return rows.energy(x); });
-  progress.finish();
-  if (r.status != integ::Status::completed && r.steps > 0 && r.final_state.t > rows.stats().last_t) {
-    // The last accepted state, where the run stopped, with the step that reached it.
-    (void)rows.write(r.final_state, r.last_dt, r.last_error);
-    if (field) {
-      field->write(r.final_state);
-    }
-  }
-  history.commit();  // the history up to where the run stopped, whatever its status
-  if (field_file) {
-    field_file->commit();
-  }
-  out::write_file_atomically(dir / "summary.json",
-                             summary_json(s, options, r, rows.stats()).dump() + "\n");
-  return finish(o, s, csv_path, r);
+  const integ::Summary r =
+      write_run(s, options, {dir, o.invariants, o.writes_field(), o.analysis.progress()});
+  return finish(o, s, dir / "history.csv", r);
 }
 
 }  // namespace

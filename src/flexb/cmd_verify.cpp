@@ -2,6 +2,7 @@
 // the computed ones (src/verification_catalogue), one line per check, and the hard-case suite
 // (SRS Sec. 4.5, requirements/functional/hard.md), one row per case; exit 1 when any fails.
 #include "flexb/command.hpp"
+#include "flexb/hard_rows.hpp"
 #include "contracts/contracts.hpp"
 #include "output/output.hpp"
 #include "problem_definition/scene.hpp"
@@ -293,62 +294,6 @@ bool draw_checks(const std::vector<verify::Check>& checks, const std::filesystem
 
 // ---- the hard-case suite --------------------------------------------------------------------
 
-/// 1 when the condition holds, else 0 (a criterion on a status as a check of 1 ± 0).
-double holds(const bool condition) { return condition ? 1.0 : 0.0; }
-
-/// A row of the command's own (a defect class of the scene reader or the command line).
-verify::HardCase command_row(verify::Check check, std::string criterion, const bool refused,
-                             const std::clock_t start) {
-  verify::HardCase h;
-  h.check = std::move(check);
-  h.criterion = std::move(criterion);
-  h.status = refused ? "refused" : "accepted";
-  h.cpu_seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
-  return h;
-}
-
-/// Damping ratios [0.999, 0] on the 4-element beam of L = 0.525 m give mode 3 a negative ratio
-/// (R-SCENE-10): the scene is refused naming damping.modal_ratios.
-verify::HardCase negative_damping() {
-  const std::clock_t start = std::clock();
-  const std::string text =
-      "[beam]\nrho_A = " + out::format_double(verify::kYuhYoungRhoA) +
-      "\nEI = " + out::format_double(verify::kYuhYoungEI) +
-      "\nelements = 4\n[axial]\nprofile = \"polynomial\"\nL0 = 0.525\nv = -0.1145\n"
-      "[damping]\nmodal_ratios = [0.999, 0.0]\n";
-  std::string key;
-  try {
-    (void)scene::read_scene(text, "hard-case.toml");
-  } catch (const scene::SceneError& e) {
-    key = e.key();
-  }
-  return command_row(
-      verify::compare("hard/negative-damping", "R-SCENE-10", "Sec. 4.1, Eqs. (4.1), (4.2)",
-                      "1 if the scene is refused naming damping.modal_ratios, else 0", 1.0,
-                      holds(key == "damping.modal_ratios"), 0.0, "a status"),
-      "modal_ratios = [0.999, 0] (mode 3 would get ξ3 = −0.40) is refused", !key.empty(), start);
-}
-
-/// An output path that names the scene file by another spelling is refused (R-INPUT-2).
-verify::HardCase output_is_input() {
-  const std::clock_t start = std::clock();
-  const SceneInput in{"scenes/ch4-yuh-young-tc1.toml", {}};
-  int refused = 0;
-  for (const char* out : {"scenes/./ch4-yuh-young-tc1.toml", "scenes/../scenes/ch4-yuh-young-tc1.toml"}) {
-    try {
-      in.refuse_as_output(out, "--out");
-    } catch (const InvalidArgument&) {
-      ++refused;
-    }
-  }
-  return command_row(
-      verify::compare("hard/output-is-input", "R-INPUT-2", "SRS Sec. 3.4",
-                      "1 if both spellings of the scene as an output are refused, else 0", 1.0,
-                      holds(refused == 2), 0.0, "a status"),
-      "an output naming the scene file (scenes/./x, scenes/../scenes/x) is refused", refused == 2,
-      start);
-}
-
 /// The suite: the catalogue's hard cases (its stability rows from `catalogue` when it holds
 /// them), then the command's own; SIGINT/SIGTERM stop it between cases.
 std::vector<verify::HardCase> hard_suite(const bool short_form,
@@ -360,8 +305,10 @@ std::vector<verify::HardCase> hard_suite(const bool short_form,
     std::vector<verify::HardCase> part = verify::hard_case(name, form, &catalogue);
     rows.insert(rows.end(), part.begin(), part.end());
   }
-  rows.push_back(negative_damping());
-  rows.push_back(output_is_input());
+  for (const std::string& name : command_hard_case_ids()) {
+    throw_if_stopped("verify");
+    rows.push_back(command_hard_case(name, form));
+  }
   return rows;
 }
 
@@ -446,7 +393,7 @@ void write_hard_csv(const std::vector<verify::HardCase>& rows, const std::filesy
                                   "tolerance"});
   for (const verify::HardCase& h : rows) {
     const verify::Check& k = h.check;
-    w.row({k.id, k.requirement, verify::to_string(k.verdict), static_cast<double>(h.steps),
+    w.row({k.id, k.requirement, verify::to_string(k.verdict), static_cast<std::int64_t>(h.steps),
            h.error, h.t_reached, h.cpu_seconds, h.status, k.computed, k.published, k.tolerance});
   }
   csv.commit();

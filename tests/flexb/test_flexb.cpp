@@ -172,11 +172,21 @@ TEST(FlexbCommand, VerifyWritesTheReport) {
   }
   // The hard cases' short forms follow the catalogue (verify --short --report): every case's
   // row, its figures and a summary of its own; exit 0 only when neither summary has a failure.
-  for (const char* id : {"\"hard/extrusion-parabolic\"", "\"hard/annihilation\"",
-                         "\"hard/divergence\"", "\"hard/negative-damping\"",
-                         "\"hard/coalescence\""}) {
-    EXPECT_TRUE(contains(r.out, id)) << "no hard case " << id << " in the JSON";
+  // Every row of R-HARD-1's table (requirements/functional/hard.md), in the suite's order.
+  std::size_t last_at = 0;
+  for (const char* id :
+       {"hard/extrusion-parabolic", "hard/10m-s-1g/tangential", "hard/10m-s-1g/energy",
+        "hard/stiff-envelope", "hard/retraction-short-length", "hard/annihilation",
+        "hard/coalescence", "hard/heavy-damping-hopf", "hard/tip-mass-flutter", "hard/divergence",
+        "hard/step-below-ulp", "hard/length-1e-12m", "hard/modes-fine-mesh", "hard/jerk-growth",
+        "hard/negative-damping", "hard/output-is-input", "hard/messages-name-the-key",
+        "hard/pipe-flutter-untracked", "hard/outputs-clean", "hard/signals"}) {
+    const std::size_t at = r.out.find("\"id\": \"" + std::string(id) + "\"");
+    EXPECT_NE(at, std::string::npos) << "no hard case " << id << " in the JSON";
+    EXPECT_TRUE(at == std::string::npos || at > last_at) << id << " out of the suite's order";
+    last_at = at == std::string::npos ? last_at : at;
   }
+  EXPECT_TRUE(contains(r.out, "\"total\": 20")) << "20 hard rows";
   EXPECT_TRUE(contains(r.out, "\"hard\": {")) << r.out.substr(r.out.size() - 400);
   EXPECT_TRUE(contains(r.out, "\"hard/retraction-short-length\""));
   EXPECT_TRUE(contains(r.out, "\"form\": \"short\""));

@@ -18,9 +18,12 @@
 namespace v = flexb::verify;
 
 // @req R-HARD-1
+// The catalogue's cases of R-HARD-1's table, jerk-growth (R-INT-12) among them; the command's
+// own cases (hard_rows.cpp) run in the fixture's flexb verify (FlexbCommand.VerifyWritesTheReport).
 TEST(HardCases, NamesAreUniqueAndAnUnknownNameIsRefused) {
   const std::vector<std::string> names = v::hard_case_ids();
-  EXPECT_GE(names.size(), 12U);
+  EXPECT_EQ(names.size(), 13U);
+  EXPECT_EQ(names.back(), "jerk-growth");
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   EXPECT_THROW((void)v::hard_case("no-such-case", v::HardForm::short_form), flexb::InvalidArgument);
 }
