@@ -26,6 +26,7 @@
 #include <csignal>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -228,11 +229,8 @@ verify::HardCase pipe_flutter_untracked(const verify::HardForm form) {
     const Study defaults = study_of(s, -1, kStep);
     default_modes = defaults.sweep.modes;
     const double U = hopf_56(stab::analyse(defaults.family, defaults.sweep));
-    const double U_all = hopf_56(stab::analyse(study_of(s, 0, kStep).family, [&] {
-      stab::SweepOptions all = defaults.sweep;
-      all.modes = 0;
-      return all;
-    }()));
+    const Study all = study_of(s, 0, kStep);  // --modes 0: every mode followed
+    const double U_all = hopf_56(stab::analyse(all.family, all.sweep));
     const double rel = std::abs(U / U_all - 1.0);
     worst = std::isfinite(rel) ? std::max(worst, rel) : HUGE_VAL;
     found += (found.empty() ? "" : ", ") + std::string("beta = ") + out::format_double(beta) +
@@ -329,7 +327,9 @@ double last_row_dt(const std::string& csv) {
   const std::vector<std::string> cells = split(last);
   const auto col = std::find(names.begin(), names.end(), "dt");
   const auto i = static_cast<std::size_t>(col - names.begin());
-  return col != names.end() && i < cells.size() && !cells[i].empty() ? std::stod(cells[i]) : NAN;
+  return col != names.end() && i < cells.size() && !cells[i].empty()
+             ? std::strtod(cells[i].c_str(), nullptr)
+             : NAN;
 }
 
 /// flexb's command line refuses `run SCENE --out ""` (parsed in-process, as main parses it).
