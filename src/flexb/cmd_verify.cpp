@@ -5,8 +5,6 @@
 #include "flexb/hard_rows.hpp"
 #include "contracts/contracts.hpp"
 #include "output/output.hpp"
-#include "problem_definition/scene.hpp"
-#include "verification_catalogue/beam_data.hpp"
 #include "verification_catalogue/check.hpp"
 
 #include <algorithm>
