@@ -2,6 +2,7 @@
 #include "dynamic_equations/spatial_system.hpp"
 
 #include "contracts/contracts.hpp"
+#include "dynamic_equations/static_shape.hpp"
 #include "element_matrices/spatial_element.hpp"
 
 #include <cmath>
@@ -12,6 +13,27 @@ namespace flexb::dyn {
 namespace {
 
 constexpr const char* kWhere = "SpatialBeamSystem";
+
+/// True for a stationary region (the envelope): no length or distance rate, no axial load.
+bool is_stationary(const db::RegionSpec& r) {
+  return r.length_per_L == 0.0 && r.distance_per_L == 0.0 && r.material_speed == 0.0 &&
+         !r.carries_axial_load;
+}
+
+void check_regions(const db::Model& model) {
+  for (const db::RegionSpec& r : model.regions()) {
+    require(r.distance_per_L == 1.0 || is_stationary(r), kWhere, "region " + r.name, 1.0,
+            "a region moving with the tip (distance_per_L = 1) or a stationary one (the "
+            "envelope)");
+  }
+  for (const db::Element& el : model.elements()) {
+    const db::RegionSpec& r = model.regions()[static_cast<std::size_t>(el.region)];
+    if (is_stationary(r) && el.local_index == 0) {
+      require(el.nodes[0] == model.spec().root_node, kWhere, "region " + r.name, el.nodes[0],
+              "a stationary region that starts at the root node");
+    }
+  }
+}
 
 void check(const db::Model& model, const std::vector<double>& EI_y) {
   require(EI_y.size() == model.regions().size(), kWhere, "EI_y.size()",
@@ -26,13 +48,28 @@ void check(const db::Model& model, const std::vector<double>& EI_y) {
     require(!el.is_left_tip_element, kWhere, "tip_node", model.tip_node(),
             "a tip mass at a right element end");
   }
+  check_regions(model);
 }
 
 }  // namespace
 
-SpatialBeamSystem::SpatialBeamSystem(db::Model model, std::vector<double> EI_y)
-    : model_(std::move(model)), EI_y_(std::move(EI_y)) {
+SpatialBeamSystem::SpatialBeamSystem(db::Model model, std::vector<double> EI_y,
+                                     std::optional<frames::AngleProfiles> rotation)
+    : model_(std::move(model)), EI_y_(std::move(EI_y)), rotation_(rotation) {
   check(model_, EI_y_);
+  require(!rotation_ || !model_.effects().rotation, kWhere, "rotation", 1.0,
+          "either the model's rotation about Z or a spatial rotation, not both");
+  for (const db::RegionSpec& r : model_.regions()) {
+    stationary_.push_back(is_stationary(r));
+  }
+  for (int e = 0; e < model_.n_elements() && root_element_ < 0; ++e) {
+    const db::Element& el = model_.elements()[static_cast<std::size_t>(e)];
+    if (el.nodes[0] == model_.spec().root_node && !stationary_[static_cast<std::size_t>(el.region)]) {
+      root_element_ = e;
+    }
+  }
+  require(root_element_ >= 0, kWhere, "root_node", model_.spec().root_node,
+          "the left node of an element of the moving beam");
   std::vector<bool> fixed(static_cast<std::size_t>(4 * model_.n_nodes()), false);
   for (const la::Index k : model_.constrained_dofs()) {  // planar DOF 2·node + dof
     const auto node = static_cast<int>(k / 2);
@@ -71,11 +108,46 @@ la::Index SpatialBeamSystem::free_dof(const la::Index unconstrained) const {
 }
 
 FormResult SpatialBeamSystem::matrices(const double t, SystemMatrices& out) const {
-  assemble(model_.axial_state(t), model_.rotation_state(t), out);
+  if (!rotation_) {
+    assemble(model_.axial_state(t), model_.rotation_state(t), out);
+    return {};
+  }
+  const frames::FrameMotion f =
+      frames::frame_motion(*rotation_, la::Vector3::Zero(), la::Vector3::Zero(), t);
+  elem::RigidBodyMotion motion;
+  for (std::size_t i = 0; i < 3; ++i) {
+    motion.omega[i] = f.omega(static_cast<la::Index>(i));
+    motion.omega_dot[i] = f.omega_dot(static_cast<la::Index>(i));
+  }
+  assemble(model_.axial_state(t), motion, out);
   return {};
 }
 
 void SpatialBeamSystem::assemble(const db::AxialState& s, const db::RotationState& r,
+                                 SystemMatrices& out) const {
+  elem::RigidBodyMotion motion;
+  motion.omega = {0.0, 0.0, r.omega};
+  motion.omega_dot = {0.0, 0.0, r.omega_dot};
+  assemble(s, motion, out);
+}
+
+elem::SpatialKinematics SpatialBeamSystem::spatial_kinematics(const int e,
+                                                              const db::AxialState& s) const {
+  const elem::ElementKinematics k = model_.kinematics(e, s);
+  const db::Element& el = model_.elements()[static_cast<std::size_t>(e)];
+  if (stationary_[static_cast<std::size_t>(el.region)]) {
+    // The envelope: X0 = j l from the root, its material at rest, d to its own free end.
+    const db::RegionSpec& r = model_.regions()[static_cast<std::size_t>(el.region)];
+    const double X0 = el.local_index * k.l;
+    return {k.l, 0.0, 0.0, (r.n_elements - el.local_index) * k.l, 0.0, 0.0, X0, 0.0, 0.0,
+            k.L_ddot};
+  }
+  const elem::ElementKinematics root = model_.kinematics(root_element_, s);  // X_t = d(root)
+  return {k.l,   k.l_dot,   k.l_ddot, k.d,          k.d_dot,
+          k.d_ddot, root.d - k.d, root.d_dot - k.d_dot, root.d_dot, k.L_ddot};
+}
+
+void SpatialBeamSystem::assemble(const db::AxialState& s, const elem::RigidBodyMotion& motion,
                                  SystemMatrices& out) const {
   const la::Index n = n_free_;
   for (la::Matrix* a : {&out.M, &out.C, &out.K}) {
@@ -84,39 +156,65 @@ void SpatialBeamSystem::assemble(const db::AxialState& s, const db::RotationStat
   }
   out.F.resize(n);
   out.F.setZero();
-  elem::RigidBodyMotion motion;
-  motion.omega = {0.0, 0.0, r.omega};
-  motion.omega_dot = {0.0, 0.0, r.omega_dot};
   elem::SpatialMatrices em;
   for (int e = 0; e < model_.n_elements(); ++e) {
-    const elem::ElementKinematics k = model_.kinematics(e, s);
-    const elem::PlanarRotation place = model_.planar_rotation(e, s, r);
-    const elem::SpatialKinematics kin{k.l,        k.l_dot,      k.l_ddot,          k.d,
-                                      k.d_dot,    k.d_ddot,     place.X0,          place.X0_dot,
-                                      place.axial_speed, k.L_ddot};
     const db::Element& el = model_.elements()[static_cast<std::size_t>(e)];
+    const bool stationary = stationary_[static_cast<std::size_t>(el.region)];
     const elem::ElementProperties p = model_.properties(e);
     const elem::ElementTerms terms = model_.terms(e, s.L_ddot);
-    elem::spatial_element(kin, {p.rho_A, EI_y_[static_cast<std::size_t>(el.region)], p.EI},
-                          motion, {terms.axial_load, terms.tip_mass, terms.tip_mass_at_right_node},
+    elem::spatial_element(spatial_kinematics(e, s),
+                          {p.rho_A, EI_y_[static_cast<std::size_t>(el.region)], p.EI}, motion,
+                          {terms.axial_load, stationary ? 0.0 : terms.tip_mass,
+                           terms.tip_mass_at_right_node},
                           em);
-    const std::array<la::Index, 8>& d = dofs_[static_cast<std::size_t>(e)];
-    for (std::size_t i = 0; i < 8; ++i) {
-      if (d[i] < 0) {
-        continue;
-      }
-      const auto ii = static_cast<la::Index>(i);
-      out.F(d[i]) += em.r_eq(ii);
-      for (std::size_t j = 0; j < 8; ++j) {
-        if (d[j] >= 0) {
-          const auto jj = static_cast<la::Index>(j);
-          out.M(d[i], d[j]) += em.m(ii, jj);
-          out.C(d[i], d[j]) += em.c_eq(ii, jj);
-          out.K(d[i], d[j]) += em.k_eq(ii, jj);
-        }
+    scatter(dofs_[static_cast<std::size_t>(e)], em, out);
+  }
+}
+
+void SpatialBeamSystem::scatter(const std::array<la::Index, 8>& d, const elem::SpatialMatrices& em,
+                                SystemMatrices& out) {
+  for (std::size_t i = 0; i < 8; ++i) {
+    if (d[i] < 0) {
+      continue;
+    }
+    const auto ii = static_cast<la::Index>(i);
+    out.F(d[i]) += em.r_eq(ii);
+    for (std::size_t j = 0; j < 8; ++j) {
+      if (d[j] >= 0) {
+        const auto jj = static_cast<la::Index>(j);
+        out.M(d[i], d[j]) += em.m(ii, jj);
+        out.C(d[i], d[j]) += em.c_eq(ii, jj);
+        out.K(d[i], d[j]) += em.k_eq(ii, jj);
       }
     }
   }
+}
+
+la::Vector SpatialBeamSystem::tip_load_shape(const double L, const double y_tip,
+                                             const double z_tip) const {
+  db::ModelSpec zs = model_.spec();
+  for (std::size_t r = 0; r < zs.regions.size(); ++r) {
+    zs.regions[r].EI = EI_y_[r];
+  }
+  const db::Model mz(zs);
+  const la::Vector y = dyn::tip_load_shape(model_, L, y_tip);
+  const la::Vector z = dyn::tip_load_shape(mz, L, z_tip);
+  if (y.size() == 0 || z.size() == 0) {
+    return {};
+  }
+  la::Vector out = la::zeros(n_free_);
+  for (int node = 0; node < model_.n_nodes(); ++node) {
+    for (int dof = 0; dof < 2; ++dof) {
+      const la::Index k = model_.free_dof(model_.node_dof(node, dof));
+      if (k < 0) {
+        continue;
+      }
+      const double sign = dof == 0 ? 1.0 : -1.0;  // (6.3): Φ = −z_x
+      out(free_of_[static_cast<std::size_t>(node_dof(node, 2 * dof))]) = y(k);
+      out(free_of_[static_cast<std::size_t>(node_dof(node, 2 * dof + 1))]) = sign * z(k);
+    }
+  }
+  return out;
 }
 
 }  // namespace flexb::dyn

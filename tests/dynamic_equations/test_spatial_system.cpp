@@ -8,12 +8,18 @@
 #include "contracts/contracts.hpp"
 #include "coordinate_transformation/coordinate_transformation.hpp"
 #include "data_base/data_base.hpp"
+#include "data_base/nested.hpp"
 #include "dynamic_equations/beam_system.hpp"
+#include "dynamic_equations/static_shape.hpp"
 #include "flexb_test_support.hpp"
 #include "kinematic_parameters/kinematic_parameters.hpp"
 #include "time_integration/time_integration.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -74,6 +80,36 @@ Matrix sub(const Matrix& a, const std::vector<Index>& r, const std::vector<Index
   const double scale = std::max(1.0, flexb::la::max_abs(b));
   return flexb::testing::near(flexb::la::max_abs(a - b), 0.0, 0.0,
                               flexb::testing::kRoundOff * scale);
+}
+
+/// The states Y of a constant-step Newmark run of sys from (y0, 0) over [0, t_end].
+std::vector<Vector> run_history(const flexb::dyn::SecondOrderSystem& sys, const Vector& y0,
+                                const double t_end, const double dt) {
+  flexb::integ::Options o;
+  o.t_end = t_end;
+  o.dt = dt;
+  std::vector<Vector> h;
+  EXPECT_EQ(flexb::integ::integrate(sys, y0, flexb::la::zeros(sys.n_dofs()), o,
+                                    [&](const flexb::integ::Sample& x) { h.push_back(x.state.y); })
+                .status,
+            flexb::integ::Status::completed);
+  return h;
+}
+
+/// The spatial history hs equals the planar hp in the y plane (absolute tolerance tol, m) and
+/// is exactly 0 in the z plane, sample by sample.
+void expect_in_plane(const SpatialBeamSystem& s, const std::vector<Vector>& hs,
+                     const std::vector<Vector>& hp, const double tol) {
+  ASSERT_EQ(hp.size(), hs.size());
+  const std::vector<Index> y = plane(s, 0);
+  const std::vector<Index> z = plane(s, 1);
+  for (std::size_t k = 0; k < hp.size(); ++k) {
+    ASSERT_EQ(static_cast<Index>(y.size()), hp[k].size());
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      EXPECT_TRUE(flexb::testing::near(hs[k](y[i]), hp[k](static_cast<Index>(i)), 0.0, tol));
+      EXPECT_EQ(hs[k](z[i]), 0.0);
+    }
+  }
 }
 
 }  // namespace
@@ -145,28 +181,167 @@ TEST(SpatialSystem, InPlaneMotionEqualsThePlanarRun) {
   yp(p.n_dofs() - 2) = 0.01;  // the tip's y
   Vector ys = flexb::la::zeros(s.n_dofs());
   const std::vector<Index> y = plane(s, 0);
-  const std::vector<Index> z = plane(s, 1);
   for (std::size_t i = 0; i < y.size(); ++i) {
     ys(y[i]) = yp(static_cast<Index>(i));
   }
-  flexb::integ::Options o;
-  o.t_end = 0.05;
-  o.dt = 1e-4;
-  std::vector<Vector> hp;
-  std::vector<Vector> hs;
-  ASSERT_EQ(flexb::integ::integrate(p, yp, flexb::la::zeros(p.n_dofs()), o,
-                                    [&](const flexb::integ::Sample& x) { hp.push_back(x.state.y); })
-                .status,
-            flexb::integ::Status::completed);
-  ASSERT_EQ(flexb::integ::integrate(s, ys, flexb::la::zeros(s.n_dofs()), o,
-                                    [&](const flexb::integ::Sample& x) { hs.push_back(x.state.y); })
-                .status,
-            flexb::integ::Status::completed);
-  ASSERT_EQ(hp.size(), hs.size());
-  for (std::size_t k = 0; k < hp.size(); ++k) {
-    for (std::size_t i = 0; i < y.size(); ++i) {
-      EXPECT_TRUE(flexb::testing::near(hs[k](y[i]), hp[k](static_cast<Index>(i)), 0.0, 1e-12));
-      EXPECT_EQ(hs[k](z[i]), 0.0);
+  expect_in_plane(s, run_history(s, ys, 0.05, 1e-4), run_history(p, yp, 0.05, 1e-4), 1e-12);
+}
+
+namespace {
+
+// The nested spatial beam of Sec. 6.7.3 (Fig. 6.12, Table 6.4; regions (6.70)–(6.72), 4 elements
+// each). Fig. 6.13 (the sections) is missing; the values are chosen (INFERRED), aluminium
+// E = 70 GPa, ρ = 2700 kg/m³:
+// - the beam: ρA = 643.6149e-6 kg/(0.1 · 0.35 m) = 0.018389 kg/m (Table 6.4's tip mass is 10 %
+//   of 0.35 m of beam), a solid strip of A = 6.8107e-6 m² whose thickness along z (1.5729 mm)
+//   gives the Yuh & Young strip's EI = 0.098288 N m² for bending in x–z (EI_y) and whose width
+//   along y (4.3301 mm) gives EI_z = 0.74492 N m²;
+// - the envelope: a rectangular tube 6 mm (y) × 3 mm (z) with 0.5 mm walls (its 5 × 2 mm bore
+//   takes the strip): ρA = 0.0216 kg/m, EI_z = 2.32167 N m², EI_y = 0.711667 N m².
+// Both are less stiff in bending about y (I_y < I_z), as Sec. 6.7.3 states.
+constexpr double kBeamRhoA = 0.018389;
+constexpr double kBeamEIz = 0.74492;
+constexpr double kBeamEIy = 0.098288;
+constexpr double kEnvRhoA = 0.0216;
+constexpr double kEnvEIz = 2.32167;
+constexpr double kEnvEIy = 0.711667;
+constexpr double kTipMass = 643.6149e-6;  // kg, Table 6.4
+constexpr double kTau = 2.4;              // s, Table 6.4
+
+/// The model of Sec. 6.7.3: L(t) of (6.66) (L0 = 0.35 m, c = 0.7 m, τ = 2.4 s, held after τ),
+/// driven by a root force (k2), with or without the tip mass.
+flexb::db::Model nested_model(const bool tip_mass) {
+  flexb::db::NestedSpec n;
+  n.support = flexb::db::EnvelopeSupport::cantilever;
+  n.beam = {kBeamRhoA, kBeamEIz};
+  n.envelope = {kEnvRhoA, kEnvEIz};
+  n.envelope_length = 0.3;  // L_E, Table 6.4
+  ModelSpec s = flexb::db::nested_beam_spec(n);
+  s.cause = flexb::db::Cause::root_force;
+  s.tip_mass = tip_mass ? kTipMass : 0.0;
+  s.profile = flexb::kin::smooth_ramp(0.35, 0.7, kTau, true);
+  s.effects = flexb::db::implied_effects(s);
+  return flexb::db::Model(s);
+}
+
+/// EI_y per region of nested_beam_spec (nested, extruding: the beam; envelope).
+std::vector<double> nested_EI_y(const flexb::db::Model& m) {
+  std::vector<double> out;
+  for (const flexb::db::RegionSpec& r : m.regions()) {
+    out.push_back(r.name == "envelope" ? kEnvEIy : kBeamEIy);
+  }
+  return out;
+}
+
+/// θ_X, θ_Y, θ_Z of (6.67)–(6.69): θ_X = t up to τ; θ_Y = θ_Z = the smooth ramp with Θ0 = 0,
+/// d = 1.57 rad, held after τ (Table 6.4).
+frames::AngleProfiles thesis_rotation() {
+  return {frames::linear_then_hold(1.0, kTau), frames::smooth_ramp(0.0, 1.57, kTau, true),
+          frames::smooth_ramp(0.0, 1.57, kTau, true)};
+}
+
+}  // namespace
+
+// @req R-SPATSYS-2
+// Sec. 6.7.3: "a total of thirty-two degrees of freedom, with four elements for each of the three
+// regions" — 9 nodes (the envelope shares the nested part's 5), the root clamped: 4 · 8 = 32
+// (the planar model has 16). Exact counts. The pre-conditions: a simply-supported envelope's
+// retracting left part (neither moving with the tip nor stationary) and two rotations at once
+// are refused.
+TEST(SpatialSystem, NestedBeamOfSec673HasThirtyTwoDofs) {
+  for (const bool tip : {false, true}) {
+    const flexb::db::Model m = nested_model(tip);
+    const SpatialBeamSystem s{m, nested_EI_y(m), thesis_rotation()};
+    EXPECT_EQ(s.n_dofs(), 32);
+    EXPECT_EQ(flexb::dyn::BeamSystem{m}.n_dofs(), 16);
+  }
+  flexb::db::NestedSpec ss;
+  ss.support = flexb::db::EnvelopeSupport::simply_supported;
+  ss.beam = {kBeamRhoA, kBeamEIz};
+  ss.envelope = {kEnvRhoA, kEnvEIz};
+  ss.envelope_length = 0.3;
+  ss.beam_length = 1.7;
+  const flexb::db::Model left(flexb::db::nested_beam_spec(ss));
+  EXPECT_THROW((SpatialBeamSystem{left, std::vector<double>(left.regions().size(), kBeamEIy)}),
+               flexb::InvalidArgument);
+  const std::optional<frames::AngleProfile> rz = frames::smooth_ramp(0.0, 1.57, 1.2, false);
+  EXPECT_THROW((SpatialBeamSystem{flexb::db::Model(beam(kEI, rz)), {kEI}, thesis_rotation()}),
+               flexb::InvalidArgument);
+}
+
+// @req R-SPATSYS-2
+// The nested beam of Sec. 6.7.3 with the tip mass, extruding by (6.66) without rotation, from
+// the static tip-load shape with y_tip = 0.01 m and z_tip = 0 (in-plane motion only): the y plane
+// equals the planar nested model (EI = EI_z) started from its own tip-load shape, and z stays
+// exactly 0 (the y–z blocks and R_eq's z entries are exactly zero without rotation). 100 constant
+// steps of 1e-4 s (a short span: the test checks identity of the equations, not the physics).
+// Tolerance: 1e-10 of the largest |y| — the same arithmetic on a system twice the size (LU
+// pivoting in another order), round-off amplified over 100 steps.
+TEST(SpatialSystem, InPlaneNestedRunEqualsThePlanarNestedModel) {
+  const flexb::db::Model m = nested_model(true);
+  const SpatialBeamSystem s{m, nested_EI_y(m)};
+  const flexb::dyn::BeamSystem p{m};
+  const Vector yp = flexb::dyn::tip_load_shape(m, 0.35, 0.01);
+  const Vector ys = s.tip_load_shape(0.35, 0.01, 0.0);
+  ASSERT_EQ(yp.size(), p.n_dofs());
+  ASSERT_EQ(ys.size(), s.n_dofs());
+  const std::vector<Vector> hs = run_history(s, ys, 0.01, 1e-4);
+  const std::vector<Vector> hp = run_history(p, yp, 0.01, 1e-4);
+  const double scale = 0.01;  // the largest |y| is the initial tip deflection's order
+  expect_in_plane(s, hs, hp, 1e-10 * scale);
+  ASSERT_FALSE(hs.empty());
+  EXPECT_NEAR(hs.back()(s.free_dof(SpatialBeamSystem::node_dof(m.tip_node(), 0))),
+              hp.back()(m.free_dof(m.node_dof(m.tip_node(), 0))), 1e-10 * scale);
+}
+
+/// The largest |y_tip| and |z_tip| of the nested beam of Sec. 6.7.3 turning by (6.67)–(6.69),
+/// released from the static shape with y_tip = z_tip = 0.01 m, constant steps dt over [0, t_end].
+std::array<double, 2> largest_tip_deflections(const bool tip_mass, const bool swap_sections,
+                                              const double t_end, const double dt) {
+  ModelSpec spec = nested_model(tip_mass).spec();
+  std::vector<double> EI_y = nested_EI_y(flexb::db::Model(spec));
+  if (swap_sections) {  // the sections turned by 90 degrees: I_y > I_z
+    for (std::size_t r = 0; r < spec.regions.size(); ++r) {
+      std::swap(spec.regions[r].EI, EI_y[r]);
     }
+  }
+  const flexb::db::Model m(spec);
+  const SpatialBeamSystem s{m, EI_y, thesis_rotation()};
+  const Vector x0 = s.tip_load_shape(0.35, 0.01, 0.01);
+  flexb::integ::Options o;
+  o.t_end = t_end;
+  o.dt = dt;
+  const Index iy = s.free_dof(SpatialBeamSystem::node_dof(m.tip_node(), 0));
+  const Index iz = s.free_dof(SpatialBeamSystem::node_dof(m.tip_node(), 1));
+  std::array<double, 2> largest{0.0, 0.0};
+  const flexb::integ::Summary r =
+      flexb::integ::integrate(s, x0, flexb::la::zeros(s.n_dofs()), o,
+                              [&](const flexb::integ::Sample& x) {
+                                largest[0] = std::max(largest[0], std::abs(x.state.y(iy)));
+                                largest[1] = std::max(largest[1], std::abs(x.state.y(iz)));
+                              });
+  EXPECT_EQ(r.status, flexb::integ::Status::completed);
+  return largest;
+}
+
+// @req R-SPATSYS-2
+// Sec. 6.7.3: "since both the envelope and flexible extendible beams are less stiff in bending
+// about the y-axis, the corresponding tip-deflections in the z-direction are larger than the
+// tip-deflections in the y-direction" — with and without the tip mass. A short span: [0, 0.6 s]
+// (τ/4, where the prescribed angular accelerations of (6.68), (6.69) peak), 300 constant Newmark
+// steps of 2 ms; measured (release build): max|z_tip| / max|y_tip| = 1.11 (no tip mass) and
+// 1.19 (tip mass), 1.15 and 1.19 with error control at 1e-4 (22,591 and 9,772 steps); over the
+// thesis's τ = 2.4 s with error control the ratio grows to 2.4 and 4.1. With the sections
+// turned (I_y > I_z) the ratio falls (1.05 without, 0.95 with the tip mass: the spin θ_X and
+// the order of the rotations load the planes differently, so the turned case is no mirror image):
+// the ratio follows the stiffness, as Sec. 6.7.3 explains it. No tolerance: an
+// inequality whose margin (> 10 %) is far above the step's error (the 2 ms and error-controlled
+// ratios agree to 0.04).
+TEST(SpatialSystem, NestedBeamDeflectsMoreInItsSofterPlane) {
+  for (const bool tip : {false, true}) {
+    const std::array<double, 2> soft_z = largest_tip_deflections(tip, false, 0.6, 2e-3);
+    EXPECT_GT(soft_z[1], soft_z[0]) << "tip mass " << tip;
+    const std::array<double, 2> soft_y = largest_tip_deflections(tip, true, 0.6, 2e-3);
+    EXPECT_GT(soft_z[1] / soft_z[0], soft_y[1] / soft_y[0]) << "tip mass " << tip;
   }
 }
