@@ -42,13 +42,22 @@ void check(const db::Model& model, const std::vector<double>& EI_y) {
     require(std::isfinite(v) && v >= 0.0, kWhere, "EI_y", v, "a finite value >= 0 N m^2");
   }
   const db::Effects& e = model.effects();
-  require(!e.physical_damping && !e.transverse_loads && !e.transverse_field, kWhere,
-          "effects", 1.0, "no physical damping, transverse loads or field in a spatial model");
+  require(!e.transverse_loads && !e.transverse_field, kWhere, "effects", 1.0,
+          "no transverse loads or field in a spatial model");
   for (const db::Element& el : model.elements()) {
     require(!el.is_left_tip_element, kWhere, "tip_node", model.tip_node(),
             "a tip mass at a right element end");
   }
   check_regions(model);
+}
+
+/// The model of the z plane: every region's EI replaced by its EI_y.
+db::ModelSpec z_plane_spec(const db::Model& model, const std::vector<double>& EI_y) {
+  db::ModelSpec zs = model.spec();
+  for (std::size_t r = 0; r < zs.regions.size(); ++r) {
+    zs.regions[r].EI = EI_y[r];
+  }
+  return zs;
 }
 
 }  // namespace
@@ -93,6 +102,19 @@ SpatialBeamSystem::SpatialBeamSystem(db::Model model, std::vector<double> EI_y,
     }
     dofs_.push_back(d);
   }
+  for (int node = 0; node < model_.n_nodes(); ++node) {
+    for (int dof = 0; dof < 2; ++dof) {
+      if (model_.free_dof(model_.node_dof(node, dof)) >= 0) {
+        plane_dof_.push_back({free_of_[static_cast<std::size_t>(node_dof(node, 2 * dof))],
+                              free_of_[static_cast<std::size_t>(node_dof(node, 2 * dof + 1))]});
+        z_sign_.push_back(dof == 0 ? 1.0 : -1.0);  // (6.3): Φ = −z_x
+      }
+    }
+  }
+  if (model_.effects().physical_damping) {
+    plane_y_.emplace(model_);
+    plane_z_.emplace(db::Model(z_plane_spec(model_, EI_y_)));
+  }
 }
 
 la::Index SpatialBeamSystem::node_dof(const int node, const int component) {
@@ -109,8 +131,7 @@ la::Index SpatialBeamSystem::free_dof(const la::Index unconstrained) const {
 
 FormResult SpatialBeamSystem::matrices(const double t, SystemMatrices& out) const {
   if (!rotation_) {
-    assemble(model_.axial_state(t), model_.rotation_state(t), out);
-    return {};
+    return assemble(model_.axial_state(t), model_.rotation_state(t), out);
   }
   const frames::FrameMotion f =
       frames::frame_motion(*rotation_, la::Vector3::Zero(), la::Vector3::Zero(), t);
@@ -119,16 +140,15 @@ FormResult SpatialBeamSystem::matrices(const double t, SystemMatrices& out) cons
     motion.omega[i] = f.omega(static_cast<la::Index>(i));
     motion.omega_dot[i] = f.omega_dot(static_cast<la::Index>(i));
   }
-  assemble(model_.axial_state(t), motion, out);
-  return {};
+  return assemble(model_.axial_state(t), motion, out);
 }
 
-void SpatialBeamSystem::assemble(const db::AxialState& s, const db::RotationState& r,
-                                 SystemMatrices& out) const {
+FormResult SpatialBeamSystem::assemble(const db::AxialState& s, const db::RotationState& r,
+                                       SystemMatrices& out) const {
   elem::RigidBodyMotion motion;
   motion.omega = {0.0, 0.0, r.omega};
   motion.omega_dot = {0.0, 0.0, r.omega_dot};
-  assemble(s, motion, out);
+  return assemble(s, motion, out);
 }
 
 elem::SpatialKinematics SpatialBeamSystem::spatial_kinematics(const int e,
@@ -147,8 +167,9 @@ elem::SpatialKinematics SpatialBeamSystem::spatial_kinematics(const int e,
           k.d_ddot, root.d - k.d, root.d_dot - k.d_dot, root.d_dot, k.L_ddot};
 }
 
-void SpatialBeamSystem::assemble(const db::AxialState& s, const elem::RigidBodyMotion& motion,
-                                 SystemMatrices& out) const {
+FormResult SpatialBeamSystem::assemble(const db::AxialState& s,
+                                       const elem::RigidBodyMotion& motion,
+                                       SystemMatrices& out) const {
   const la::Index n = n_free_;
   for (la::Matrix* a : {&out.M, &out.C, &out.K}) {
     a->resize(n, n);
@@ -169,6 +190,26 @@ void SpatialBeamSystem::assemble(const db::AxialState& s, const elem::RigidBodyM
                           em);
     scatter(dofs_[static_cast<std::size_t>(e)], em, out);
   }
+  return plane_y_ ? add_damping(s, out) : FormResult{};
+}
+
+FormResult SpatialBeamSystem::add_damping(const db::AxialState& s, SystemMatrices& out) const {
+  SystemParts py;
+  SystemParts pz;
+  if (plane_y_->assemble_parts(s, true, py).status != la::Status::success ||
+      plane_z_->assemble_parts(s, true, pz).status != la::Status::success) {
+    return {FormStatus::numerical_failure,
+            "the eigen-solve for a plane's Rayleigh damping C_p failed"};
+  }
+  for (std::size_t i = 0; i < plane_dof_.size(); ++i) {
+    for (std::size_t j = 0; j < plane_dof_.size(); ++j) {
+      const auto pi = static_cast<la::Index>(i);
+      const auto pj = static_cast<la::Index>(j);
+      out.C(plane_dof_[i][0], plane_dof_[j][0]) += py.C_p(pi, pj);
+      out.C(plane_dof_[i][1], plane_dof_[j][1]) += z_sign_[i] * z_sign_[j] * pz.C_p(pi, pj);
+    }
+  }
+  return {};
 }
 
 void SpatialBeamSystem::scatter(const std::array<la::Index, 8>& d, const elem::SpatialMatrices& em,
@@ -192,11 +233,7 @@ void SpatialBeamSystem::scatter(const std::array<la::Index, 8>& d, const elem::S
 
 la::Vector SpatialBeamSystem::tip_load_shape(const double L, const double y_tip,
                                              const double z_tip) const {
-  db::ModelSpec zs = model_.spec();
-  for (std::size_t r = 0; r < zs.regions.size(); ++r) {
-    zs.regions[r].EI = EI_y_[r];
-  }
-  const db::Model mz(zs);
+  const db::Model mz(z_plane_spec(model_, EI_y_));
   const la::Vector y = dyn::tip_load_shape(model_, L, y_tip);
   const la::Vector z = dyn::tip_load_shape(mz, L, z_tip);
   if (y.size() == 0 || z.size() == 0) {

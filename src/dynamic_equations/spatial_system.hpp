@@ -18,11 +18,15 @@
 // material's axial speed Ẋ_t = L̇; a stationary element has X0 = j l, Ẋ0 = 0, no axial speed, d
 // its distance to the envelope's free end (X_t = n l in k5 of (6.54): its own centrifugal
 // tension) and no tip mass.
+// Physical damping (Sec. 4.1.1, as Sec. 6.7.3 models it): each plane's Rayleigh C_p = α M + β K
+// of the planar model of that plane (the y plane with EI_z, the z plane with EI_y: its own ω1,
+// ω2 and ratios), placed in the plane's DOFs (Φ = −z_x).
 // Only the spatial model forms this element: the planar BeamSystem never does.
 #pragma once
 
 #include "coordinate_transformation/coordinate_transformation.hpp"
 #include "data_base/data_base.hpp"
+#include "dynamic_equations/beam_system.hpp"
 #include "dynamic_equations/system.hpp"
 #include "element_matrices/spatial_element.hpp"
 #include "linear_algebra/linear_algebra.hpp"
@@ -38,8 +42,8 @@ class SpatialBeamSystem final : public SecondOrderSystem {
 public:
   /// EI_y (N·m², one per region, each finite ≥ 0); rotation: θ_X, θ_Y, θ_Z(t) of the frame
   /// (empty: the model's own rotation about Z, if any). Pre (InvalidArgument): EI_y.size()
-  /// equals the number of regions; the model has no physical damping, no transverse loads or
-  /// field and no left tip mass (terms the spatial assembly does not form yet); every region
+  /// equals the number of regions; the model has no transverse loads or field and no left tip
+  /// mass (terms the spatial assembly does not form yet); every region
   /// moves with the tip or is stationary from the root (header comment); not both a rotation
   /// and the model's rotation effect.
   SpatialBeamSystem(db::Model model, std::vector<double> EI_y,
@@ -51,14 +55,16 @@ public:
   [[nodiscard]] static la::Index node_dof(int node, int component);
   /// Free index of an unconstrained DOF, or −1 when constrained.
   [[nodiscard]] la::Index free_dof(la::Index unconstrained) const;
-  /// M, C_eq, K_eq, R_eq at t (axial state and rotation from the model). Pre: the model has a
-  /// motion (InvalidArgument).
+  /// M, C_eq (+C_p), K_eq, R_eq at t (axial state and rotation from the model or the given
+  /// rotation). Pre: the model has a motion (InvalidArgument). FormStatus::numerical_failure
+  /// when the eigen-solve behind a plane's C_p fails.
   [[nodiscard]] FormResult matrices(double t, SystemMatrices& out) const override;
   /// The same at a given axial state and rotation about Z (a frozen instant).
-  void assemble(const db::AxialState& s, const db::RotationState& r, SystemMatrices& out) const;
+  [[nodiscard]] FormResult assemble(const db::AxialState& s, const db::RotationState& r,
+                                    SystemMatrices& out) const;
   /// The same at a given axial state and frame motion (ω, ω̇ in XYZ components; V = 0).
-  void assemble(const db::AxialState& s, const elem::RigidBodyMotion& motion,
-                SystemMatrices& out) const;
+  [[nodiscard]] FormResult assemble(const db::AxialState& s, const elem::RigidBodyMotion& motion,
+                                    SystemMatrices& out) const;
   /// The static load shape a run starts from (Sec. 6.7.3: the tip given y and z and released):
   /// dyn::tip_load_shape of the y plane (EI_z) with tip deflection y_tip and of the z plane
   /// (EI_y) with z_tip (m), over this system's free DOFs (Φ = −z_x). Pre: as tip_load_shape;
@@ -67,6 +73,8 @@ public:
 
 private:
   [[nodiscard]] elem::SpatialKinematics spatial_kinematics(int e, const db::AxialState& s) const;
+  /// Adds each plane's C_p at s to out.C (physical damping only).
+  [[nodiscard]] FormResult add_damping(const db::AxialState& s, SystemMatrices& out) const;
   static void scatter(const std::array<la::Index, 8>& d, const elem::SpatialMatrices& em,
                       SystemMatrices& out);
 
@@ -75,6 +83,12 @@ private:
   std::optional<frames::AngleProfiles> rotation_;
   std::vector<bool> stationary_;                 // per region: the envelope (header comment)
   int root_element_ = -1;                        // the moving element whose left node is the root
+  // Physical damping: the planar model of each plane (y: EI_z, z: EI_y), and for each planar
+  // free DOF its free spatial DOF in the y and the z plane and the z plane's sign (Φ = −z_x).
+  std::optional<BeamSystem> plane_y_;
+  std::optional<BeamSystem> plane_z_;
+  std::vector<std::array<la::Index, 2>> plane_dof_;
+  std::vector<double> z_sign_;
   std::vector<la::Index> free_of_;               // unconstrained → free (−1: constrained)
   std::vector<std::array<la::Index, 8>> dofs_;   // per element, free indices (−1: constrained)
   la::Index n_free_ = 0;

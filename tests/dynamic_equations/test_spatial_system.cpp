@@ -209,7 +209,8 @@ constexpr double kTipMass = 643.6149e-6;  // kg, Table 6.4
 constexpr double kTau = 2.4;              // s, Table 6.4
 
 /// The model of Sec. 6.7.3: L(t) of (6.66) (L0 = 0.35 m, c = 0.7 m, τ = 2.4 s, held after τ),
-/// driven by a root force (k2), with or without the tip mass.
+/// driven by a root force (k2), with or without the tip mass; physical damping as in
+/// Sec. 4.1.1 (Yuh & Young's length-dependent ratios (5.13)), as Sec. 6.7.3 models it.
 flexb::db::Model nested_model(const bool tip_mass) {
   flexb::db::NestedSpec n;
   n.support = flexb::db::EnvelopeSupport::cantilever;
@@ -220,6 +221,7 @@ flexb::db::Model nested_model(const bool tip_mass) {
   s.cause = flexb::db::Cause::root_force;
   s.tip_mass = tip_mass ? kTipMass : 0.0;
   s.profile = flexb::kin::smooth_ramp(0.35, 0.7, kTau, true);
+  s.damping.kind = flexb::db::DampingKind::yuh_young;
   s.effects = flexb::db::implied_effects(s);
   return flexb::db::Model(s);
 }
@@ -270,10 +272,13 @@ TEST(SpatialSystem, NestedBeamOfSec673HasThirtyTwoDofs) {
 }
 
 // @req R-SPATSYS-2
-// The nested beam of Sec. 6.7.3 with the tip mass, extruding by (6.66) without rotation, from
-// the static tip-load shape with y_tip = 0.01 m and z_tip = 0 (in-plane motion only): the y plane
-// equals the planar nested model (EI = EI_z) started from its own tip-load shape, and z stays
-// exactly 0 (the y–z blocks and R_eq's z entries are exactly zero without rotation). 100 constant
+// The nested beam of Sec. 6.7.3 with the tip mass and physical damping, extruding by (6.66)
+// without rotation. At t = 1.2 s the y plane's M, C (with C_p) and K equal the planar nested
+// model's (EI = EI_z) and the z plane's the planar model with EI_y (Φ = −z_x), to round-off of
+// the largest entry (the same quadratures and eigen-solve). From the static tip-load shape with
+// y_tip = 0.01 m and z_tip = 0 (in-plane motion only) the y plane equals the planar nested model
+// started from its own tip-load shape, and z stays exactly 0 (the y–z blocks and R_eq's z
+// entries are exactly zero without rotation). 100 constant
 // steps of 1e-4 s (a short span: the test checks identity of the equations, not the physics).
 // Tolerance: 1e-10 of the largest |y| — the same arithmetic on a system twice the size (LU
 // pivoting in another order), round-off amplified over 100 steps.
@@ -281,6 +286,28 @@ TEST(SpatialSystem, InPlaneNestedRunEqualsThePlanarNestedModel) {
   const flexb::db::Model m = nested_model(true);
   const SpatialBeamSystem s{m, nested_EI_y(m)};
   const flexb::dyn::BeamSystem p{m};
+  ModelSpec zs = m.spec();
+  const std::vector<double> EI_y = nested_EI_y(m);
+  for (std::size_t r = 0; r < zs.regions.size(); ++r) {
+    zs.regions[r].EI = EI_y[r];
+  }
+  const flexb::dyn::BeamSystem pz{flexb::db::Model(zs)};
+  SystemMatrices ms;
+  SystemMatrices my;
+  SystemMatrices mz;
+  ASSERT_TRUE(s.matrices(1.2, ms).formed());
+  ASSERT_TRUE(p.matrices(1.2, my).formed());
+  ASSERT_TRUE(pz.matrices(1.2, mz).formed());
+  const std::vector<Index> y = plane(s, 0);
+  const std::vector<Index> z = plane(s, 1);
+  SystemMatrices undamped;
+  EXPECT_TRUE(p.assemble(m.axial_state(1.2), undamped).damping);  // C_p is formed
+  EXPECT_TRUE(same(sub(ms.M, y, y), my.M));
+  EXPECT_TRUE(same(sub(ms.C, y, y), my.C));
+  EXPECT_TRUE(same(sub(ms.K, y, y), my.K));
+  EXPECT_TRUE(same(sub(ms.M, z, z, -1.0), mz.M));
+  EXPECT_TRUE(same(sub(ms.C, z, z, -1.0), mz.C));
+  EXPECT_TRUE(same(sub(ms.K, z, z, -1.0), mz.K));
   const Vector yp = flexb::dyn::tip_load_shape(m, 0.35, 0.01);
   const Vector ys = s.tip_load_shape(0.35, 0.01, 0.0);
   ASSERT_EQ(yp.size(), p.n_dofs());
@@ -327,21 +354,21 @@ std::array<double, 2> largest_tip_deflections(const bool tip_mass, const bool sw
 // @req R-SPATSYS-2
 // Sec. 6.7.3: "since both the envelope and flexible extendible beams are less stiff in bending
 // about the y-axis, the corresponding tip-deflections in the z-direction are larger than the
-// tip-deflections in the y-direction" — with and without the tip mass. A short span: [0, 0.6 s]
-// (τ/4, where the prescribed angular accelerations of (6.68), (6.69) peak), 300 constant Newmark
-// steps of 2 ms; measured (release build): max|z_tip| / max|y_tip| = 1.11 (no tip mass) and
-// 1.19 (tip mass), 1.15 and 1.19 with error control at 1e-4 (22,591 and 9,772 steps); over the
-// thesis's τ = 2.4 s with error control the ratio grows to 2.4 and 4.1. With the sections
-// turned (I_y > I_z) the ratio falls (1.05 without, 0.95 with the tip mass: the spin θ_X and
-// the order of the rotations load the planes differently, so the turned case is no mirror image):
-// the ratio follows the stiffness, as Sec. 6.7.3 explains it. No tolerance: an
-// inequality whose margin (> 10 %) is far above the step's error (the 2 ms and error-controlled
-// ratios agree to 0.04).
+// tip-deflections in the y-direction" — with and without the tip mass, over the span of the
+// prescribed motion, [0, τ = 2.4 s] (after τ the motion is held and the damped beam only
+// decays: measured, the largest values up to 3.6 s are those up to 2.4 s). 120 constant Newmark
+// steps of 20 ms (the first z mode's period is about 0.85 s: 42 steps a period; cheap under the
+// sanitizers). Measured (release build), largest |y_tip|, |z_tip| in m: 0.0202, 0.0544 without
+// and 0.0188, 0.0704 with the tip mass; with 1 ms steps 0.0132, 0.0579 and 0.0125, 0.0781. With
+// the sections turned (I_y > I_z, tip mass) the order reverses (0.1003, 0.0193; 1 ms: 0.0942,
+// 0.0114), so the check can fail. No tolerance: an inequality with a margin of a factor above
+// 2.7 at 20 ms and 4 at 1 ms steps, larger than the coarse step's error (about 50 % on the small
+// in-plane value, 10 % on the large one).
 TEST(SpatialSystem, NestedBeamDeflectsMoreInItsSofterPlane) {
   for (const bool tip : {false, true}) {
-    const std::array<double, 2> soft_z = largest_tip_deflections(tip, false, 0.6, 2e-3);
+    const std::array<double, 2> soft_z = largest_tip_deflections(tip, false, kTau, 2e-2);
     EXPECT_GT(soft_z[1], soft_z[0]) << "tip mass " << tip;
-    const std::array<double, 2> soft_y = largest_tip_deflections(tip, true, 0.6, 2e-3);
-    EXPECT_GT(soft_z[1] / soft_z[0], soft_y[1] / soft_y[0]) << "tip mass " << tip;
   }
+  const std::array<double, 2> soft_y = largest_tip_deflections(true, true, kTau, 2e-2);
+  EXPECT_GT(soft_y[0], soft_y[1]);
 }
