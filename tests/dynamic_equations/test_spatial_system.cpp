@@ -272,6 +272,50 @@ TEST(SpatialSystem, NestedBeamOfSec673HasThirtyTwoDofs) {
 }
 
 // @req R-SPATSYS-2
+// The envelope's material is at rest: for the nested beam (no tip mass) extruding at constant
+// L̇ = 0.3 m/s at L = 0.6 m in a frame spinning at constant ω_z = 1.7 rad/s, Newton's law in the
+// rotating frame leaves the Coriolis force −2ρAω_zL̇ per length on the moving beam's material
+// only (the nested and the extruding parts, which move along X at L̇), so R_eq is its consistent
+// load over those 8 elements (q l/2, ±q l²/12 at each element's y, Θ) and nothing from the
+// envelope; z entries zero. An envelope given the moving beam's axial speed and Ẋ0 (the tip's
+// rule of the moving beam) would add −2ρA_E ω_z L̇ over its 4 elements, which this rejects.
+// Tolerance: round-off of the assembly (kRoundOff × the largest load).
+TEST(SpatialSystem, NestedCoriolisLoadActsOnTheMovingBeamOnly) {
+  const flexb::db::Model m = nested_model(false);
+  const double L_dot = 0.3;
+  const double wz = 1.7;
+  flexb::elem::RigidBodyMotion mo;
+  mo.omega = {0.0, 0.0, wz};
+  const SpatialBeamSystem s{m, nested_EI_y(m)};
+  const flexb::db::AxialState state{0.6, L_dot, 0.0};
+  SystemMatrices out;
+  ASSERT_TRUE(s.assemble(state, mo, out).formed());
+  const double q = -2.0 * kBeamRhoA * wz * L_dot;
+  Vector expected = flexb::la::zeros(s.n_dofs());
+  const auto add = [&](const int node, const int c, const double v) {
+    const Index k = s.free_dof(SpatialBeamSystem::node_dof(node, c));
+    if (k >= 0) {
+      expected(k) += v;
+    }
+  };
+  for (int e = 0; e < m.n_elements(); ++e) {
+    const flexb::db::Element& el = m.elements()[static_cast<std::size_t>(e)];
+    if (m.regions()[static_cast<std::size_t>(el.region)].name == "envelope") {
+      continue;
+    }
+    const double l = m.kinematics(e, state).l;
+    add(el.nodes[0], 0, 0.5 * q * l);
+    add(el.nodes[0], 2, q * l * l / 12.0);
+    add(el.nodes[1], 0, 0.5 * q * l);
+    add(el.nodes[1], 2, -q * l * l / 12.0);
+  }
+  const double tol = flexb::testing::kRoundOff * flexb::la::max_abs(expected);
+  for (Index i = 0; i < expected.size(); ++i) {
+    EXPECT_TRUE(flexb::testing::near(out.F(i), expected(i), 0.0, tol)) << "DOF " << i;
+  }
+}
+
+// @req R-SPATSYS-2
 // The nested beam of Sec. 6.7.3 with the tip mass and physical damping, extruding by (6.66)
 // without rotation. At t = 1.2 s the y plane's M, C (with C_p) and K equal the planar nested
 // model's (EI = EI_z) and the z plane's the planar model with EI_y (Φ = −z_x), to round-off of
