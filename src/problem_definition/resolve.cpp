@@ -57,8 +57,10 @@ EffectSet effects_of(const Scene& scene) {
     return effects;
   }
   effects.insert(Effect::axial_motion);
-  // k2 exists only for a root-applied force and only where L̈ ≠ 0 (Sec. 2.1, 3.2).
-  if (scene.axial->cause == Cause::root_force && make_profile(*scene.axial).has_acceleration()) {
+  // k2 exists only for a root-applied force and only where L̈ ≠ 0 (Sec. 2.1, 3.2); the
+  // quasi-static formulation sets L̈ = 0 in the equations (Sec. 6.7.2), so it has no k2.
+  if (scene.axial->cause == Cause::root_force && !scene.axial->quasi_static &&
+      make_profile(*scene.axial).has_acceleration()) {
     effects.insert(Effect::root_force_k2);
   }
   if (scene.tip.mass > 0.0) {

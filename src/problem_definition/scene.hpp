@@ -249,7 +249,7 @@ struct Pipe {
 /// The effects (SRS Sec. 4.4) that a scene can call for (this round: planar beam,
 /// pipe). The model is built from this set and nothing else.
 enum class Effect : std::uint8_t {
-  axial_motion,       ///< m, k, k1, c2, ṁ, ċ2 (always, for a beam scene)
+  axial_motion,       ///< m, k, k1, c2, ṁ, ċ2 (always, for a beam scene; quasi-static: L̇ = L̈ = 0)
   root_force_k2,      ///< k2: axial motion driven by a root force with L̈ ≢ 0
   tip_mass,           ///< m(3,3) of the tip element and the tip-mass part of k2; m̂ > 0
   tip_support,        ///< pinned or clamped tip: constraints at the tip node

@@ -238,6 +238,8 @@ TEST(SceneEffects, DecidedFromTheScene) {
   EXPECT_FALSE(read_toml(accelerated + "cause = \"acceleration-field\"\n").effects.has(E::root_force_k2));
   EXPECT_FALSE(read_toml(kBeamToml + kAxial).effects.has(E::root_force_k2)) << "constant velocity";
   EXPECT_TRUE(read_toml(kBeamToml + "[axial]\nprofile = \"parabolic\"\neta = 1\n").effects.has(E::root_force_k2));
+  // The quasi-static formulation (Sec. 6.7.2) has L̈ = 0 in the equations: no k2 to form.
+  EXPECT_FALSE(read_toml(accelerated + "quasi_static = true\n").effects.has(E::root_force_k2));
   // Tip mass only when m̂ > 0; a tip support only when not free.
   EXPECT_TRUE(read_toml(kBeamToml + kAxial + "[tip]\nmass = 0.01\n").effects.has(E::tip_mass));
   EXPECT_FALSE(read_toml(kBeamToml + kAxial + "[tip]\nmass = 0\n").effects.has(E::tip_mass));
