@@ -19,6 +19,38 @@ void zero(la::Matrix& a, const la::Index n) {
   a.setZero();
 }
 
+/// As zero(a, n) for an n×n a known to be zero where |i − j| > b: clears the band only.
+void zero_band(la::Matrix& a, const la::Index b) {
+  const la::Index n = a.rows();
+  for (la::Index j = 0; j < n; ++j) {
+    const la::Index first = std::max<la::Index>(0, j - b);
+    const la::Index last = std::min<la::Index>(n - 1, j + b);
+    double* col = a.col(j).data();
+    for (la::Index i = first; i <= last; ++i) {  // a few entries: no call to memset
+      col[i] = 0.0;
+    }
+  }
+}
+
+/// Clears M, C, K and F of sys for n DOFs: the band of an earlier forming of the same size
+/// (sys.band ≥ 0) when it is under half of each column, otherwise everything (a dense clear of
+/// a small matrix is one fast memset: 4 elements, n = 8, b = 3).
+void clear(SystemMatrices& sys, const la::Index n) {
+  if (sys.band >= 0 && 2 * (2 * sys.band + 1) < n && sys.M.rows() == n && sys.M.cols() == n && sys.C.rows() == n &&
+      sys.C.cols() == n && sys.K.rows() == n && sys.K.cols() == n) {
+    for (la::Matrix* a : {&sys.M, &sys.C, &sys.K}) {
+      zero_band(*a, sys.band);
+    }
+  } else {
+    zero(sys.M, n);
+    zero(sys.C, n);
+    zero(sys.K, n);
+  }
+  sys.band = -1;  // until this forming is done
+  sys.F.resize(n);
+  sys.F.setZero();
+}
+
 /// True when every natural frequency of the stationary model is exactly ∝ 1/L²: every element
 /// length is a fixed fraction of L (length_offset = 0, length_per_L > 0) and there is no tip
 /// mass. Then, with the slopes scaled by L (z = [y, Lθ] per node, a congruence that keeps the
@@ -372,11 +404,7 @@ FormedTerms BeamSystem::assemble_impl(const db::AxialState& s, const db::Rotatio
   require_finite("BeamSystem::assemble", "L_ddot", s.L_ddot);
   const la::Index n = constrained ? model_.n_dofs() : model_.n_unconstrained_dofs();
   if (sys != nullptr) {
-    zero(sys->M, n);
-    zero(sys->C, n);
-    zero(sys->K, n);
-    sys->F.resize(n);
-    sys->F.setZero();
+    clear(*sys, n);
   }
   if (parts != nullptr) {
     for (la::Matrix* a : {&parts->M, &parts->K, &parts->K1, &parts->K2, &parts->C2,
@@ -395,6 +423,8 @@ FormedTerms BeamSystem::assemble_impl(const db::AxialState& s, const db::Rotatio
 
   if (parts == nullptr) {
     assemble_system(s, r, dofs_of(constrained), formed, *sys);
+    // The band of the free DOFs (bandwidth()); over all DOFs nothing is claimed.
+    sys->band = constrained ? bandwidth_ : -1;
     return formed;
   }
   elem::ElementMatrices em;  // the parts: every term on its own (sys is not asked for here)

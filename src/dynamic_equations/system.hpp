@@ -17,6 +17,11 @@ struct SystemMatrices {
   la::Matrix C;  ///< equivalent damping C_eq = Ṁ + C2 − C2ᵀ (+ C_p)       (3.30), (4.1)
   la::Matrix K;  ///< equivalent stiffness K_eq = K + Ċ2 − K1 − K2         (3.31)
   la::Vector F;  ///< load vector (zero for the planar beam without loads)
+  /// Set by the system that formed M, C and K: every entry with |i − j| > band is zero, so that
+  /// the next forming clears the band only (NFR-INT-4; a dense clear of three n×n matrices was a
+  /// fifth of a 64-element step). −1 (the default): not known, the next forming clears all.
+  /// A caller that writes outside the band sets it to −1.
+  la::Index band = -1;
 };
 
 /// Whether forming the matrices at one instant succeeded. A numerical failure of a sub-problem

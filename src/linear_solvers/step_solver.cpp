@@ -175,8 +175,11 @@ struct StepSolver::Impl {
 
 void StepSolver::Impl::factor_banded(const Matrix& a) {
   const auto ld = static_cast<Index>(ldab());
-  band.resize(static_cast<std::size_t>(ld * n));  // no reallocation unless the band grew
-  std::fill(band.begin(), band.end(), 0.0);
+  // No reallocation unless the band grew; no clearing: dgbtrf references only the band's rows
+  // kl+1 … 2kl+ku+1 within the matrix and sets the fill-in rows 1 … kl itself (LAPACK's dgbtrf,
+  // argument AB: "rows 1 to KL of the array need not be set"), so each factorisation's result
+  // is independent of what an earlier one left there.
+  band.resize(static_cast<std::size_t>(ld * n));
   for (Index j = 0; j < n; ++j) {
     const Index i0 = std::max<Index>(0, j - ku);
     const Index i1 = std::min<Index>(n - 1, j + kl);

@@ -357,3 +357,36 @@ TEST(DynamicEquations, SystemMatricesAreZeroOutsideTheBand) {
     EXPECT_GT(std::abs(s.K(0, 3)) + std::abs(s.K(3, 0)), 0.0);  // the band is not narrower
   }
 }
+
+// A forming into matrices an earlier forming of the same system left clears their band only
+// (SystemMatrices::band, NFR-INT-4): the result must be bit for bit a forming into fresh
+// matrices, at another instant (moving, accelerating, damped), and a caller's −1 (it wrote
+// outside the band) must clear everything again. 12 elements: 24 free DOFs, so the band
+// (7 entries of each column) is under half of a column and the band-only clear is taken.
+// Exact equality: the same operations on the same numbers.
+// @req NFR-INT-4 R-ASSY-8
+TEST(DynamicEquations, ReformingClearsTheBandAndEqualsAFreshForming) {
+  ModelSpec spec = spec_with(12, Cause::root_force, 0.002, TipSupport::free);
+  spec.damping.kind = DampingKind::constant_ratios;
+  spec.damping.xi1 = 0.02;
+  spec.damping.xi2 = 0.03;
+  spec.effects = flexb::db::implied_effects(spec);
+  const BeamSystem sys{flexb::db::Model(spec)};
+  const AxialState later{0.9, -0.4, 1.3};
+  SystemMatrices fresh;
+  (void)sys.assemble(later, fresh);
+  EXPECT_EQ(fresh.band, 3);
+  const auto equal_to_fresh = [&fresh](const SystemMatrices& s) {
+    return s.M == fresh.M && s.C == fresh.C && s.K == fresh.K && s.F == fresh.F;
+  };
+  SystemMatrices reused;
+  (void)sys.assemble(AxialState{0.8, 0.3, -0.7}, reused);
+  (void)sys.assemble(later, reused);
+  EXPECT_TRUE(equal_to_fresh(reused));
+  reused.K(0, 20) = 7.0;  // written outside the band by a caller, who says so
+  reused.M(23, 1) = -3.0;
+  reused.band = -1;
+  (void)sys.assemble(later, reused);
+  EXPECT_TRUE(equal_to_fresh(reused));
+  EXPECT_EQ(reused.band, 3);
+}
