@@ -47,6 +47,21 @@ void BM_SpatialElementFullSet(benchmark::State& state) {
   }
 }
 
+// The step's subset of the same element (m, c_eq, k_eq, r_eq: elem::spatial_step_matrices), the
+// same instant, motion and tip mass: what one element costs a time step.
+void BM_SpatialStepElement(benchmark::State& state) {
+  SpatialKinematics kin{0.1, 0.03, 0.04, 0.5, 0.2, 0.01, 0.4, 0.17, 0.3, 0.04};
+  const flexb::elem::SpatialProperties props{0.0183, 0.061, 0.098};
+  const RigidBodyMotion mo = full_motion();
+  const flexb::elem::SpatialTerms terms{true, 0.002, true};
+  flexb::elem::SpatialStepMatrices out;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(kin);
+    flexb::elem::spatial_step_matrices(kin, props, mo, terms, out);
+    benchmark::DoNotOptimize(out);
+  }
+}
+
 // The nested spatial beam of Sec. 6.7.3 (Table 6.4 layout: 4 nested, 4 extruding and 4 envelope
 // elements, the envelope sharing the nested part's nodes; 9 nodes, root clamped: 32 DOFs):
 // all 12 element sets formed and scatter-added into M, C_eq, K_eq, R_eq.
@@ -168,6 +183,8 @@ void BM_SpatialStep32(benchmark::State& state) {
 
 // @req NFR-SPAT-1
 BENCHMARK(BM_SpatialElementFullSet);
+// @req NFR-SPAT-3
+BENCHMARK(BM_SpatialStepElement);
 // @req NFR-SPAT-2
 BENCHMARK(BM_SpatialAssemble12);
 // @req NFR-SPAT-3

@@ -5,6 +5,7 @@
 #include "dynamic_equations/static_shape.hpp"
 #include "element_matrices/spatial_element.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -101,6 +102,13 @@ SpatialBeamSystem::SpatialBeamSystem(db::Model model, std::vector<double> EI_y,
       }
     }
     dofs_.push_back(d);
+    for (const la::Index a : d) {
+      for (const la::Index b : d) {
+        if (a >= 0 && b >= 0) {
+          bandwidth_ = std::max(bandwidth_, a > b ? a - b : b - a);
+        }
+      }
+    }
   }
   for (int node = 0; node < model_.n_nodes(); ++node) {
     for (int dof = 0; dof < 2; ++dof) {
@@ -151,8 +159,8 @@ FormResult SpatialBeamSystem::assemble(const db::AxialState& s, const db::Rotati
   return assemble(s, motion, out);
 }
 
-elem::SpatialKinematics SpatialBeamSystem::spatial_kinematics(const int e,
-                                                              const db::AxialState& s) const {
+elem::SpatialKinematics SpatialBeamSystem::spatial_kinematics(
+    const int e, const db::AxialState& s, const elem::ElementKinematics& root) const {
   const elem::ElementKinematics k = model_.kinematics(e, s);
   const db::Element& el = model_.elements()[static_cast<std::size_t>(e)];
   if (stationary_[static_cast<std::size_t>(el.region)]) {
@@ -162,7 +170,6 @@ elem::SpatialKinematics SpatialBeamSystem::spatial_kinematics(const int e,
     return {k.l, 0.0, 0.0, (r.n_elements - el.local_index) * k.l, 0.0, 0.0, X0, 0.0, 0.0,
             k.L_ddot};
   }
-  const elem::ElementKinematics root = model_.kinematics(root_element_, s);  // X_t = d(root)
   return {k.l,   k.l_dot,   k.l_ddot, k.d,          k.d_dot,
           k.d_ddot, root.d - k.d, root.d_dot - k.d_dot, root.d_dot, k.L_ddot};
 }
@@ -177,13 +184,15 @@ FormResult SpatialBeamSystem::assemble(const db::AxialState& s,
   }
   out.F.resize(n);
   out.F.setZero();
-  elem::SpatialMatrices em;
+  // Speed (NFR-SPAT-3): only the four matrices the equation needs, in one pass per element.
+  const elem::ElementKinematics root = model_.kinematics(root_element_, s);  // X_t = d(root)
+  elem::SpatialStepMatrices em;
   for (int e = 0; e < model_.n_elements(); ++e) {
     const db::Element& el = model_.elements()[static_cast<std::size_t>(e)];
     const bool stationary = stationary_[static_cast<std::size_t>(el.region)];
     const elem::ElementProperties p = model_.properties(e);
     const elem::ElementTerms terms = model_.terms(e, s.L_ddot);
-    elem::spatial_element(spatial_kinematics(e, s),
+    elem::spatial_step_matrices(spatial_kinematics(e, s, root),
                           {p.rho_A, EI_y_[static_cast<std::size_t>(el.region)], p.EI}, motion,
                           {terms.axial_load, stationary ? 0.0 : terms.tip_mass,
                            terms.tip_mass_at_right_node},
@@ -212,8 +221,17 @@ FormResult SpatialBeamSystem::add_damping(const db::AxialState& s, SystemMatrice
   return {};
 }
 
-void SpatialBeamSystem::scatter(const std::array<la::Index, 8>& d, const elem::SpatialMatrices& em,
-                                SystemMatrices& out) {
+void SpatialBeamSystem::scatter(const std::array<la::Index, 8>& d,
+                                const elem::SpatialStepMatrices& em, SystemMatrices& out) {
+  if (std::adjacent_find(d.begin(), d.end(), [](const la::Index a, const la::Index b) {
+        return a < 0 || b != a + 1;
+      }) == d.end()) {  // eight consecutive free DOFs: one block each (the same sums)
+    out.M.block<8, 8>(d[0], d[0]) += em.m;
+    out.C.block<8, 8>(d[0], d[0]) += em.c_eq;
+    out.K.block<8, 8>(d[0], d[0]) += em.k_eq;
+    out.F.segment<8>(d[0]) += em.r_eq;
+    return;
+  }
   for (std::size_t i = 0; i < 8; ++i) {
     if (d[i] < 0) {
       continue;

@@ -51,6 +51,9 @@ public:
 
   [[nodiscard]] const db::Model& model() const noexcept { return model_; }
   [[nodiscard]] la::Index n_dofs() const override { return n_free_; }
+  /// The largest distance |i − j| of two free DOFs of one element: M, C_eq, K_eq and each
+  /// plane's C_p (α M + β K of the planar model, element by element) are zero outside it.
+  [[nodiscard]] la::Index bandwidth() const override { return bandwidth_; }
   /// Unconstrained DOF of node's component c (0: y, 1: z, 2: Θ, 3: Φ), 4·node + c.
   [[nodiscard]] static la::Index node_dof(int node, int component);
   /// Free index of an unconstrained DOF, or −1 when constrained.
@@ -72,10 +75,12 @@ public:
   [[nodiscard]] la::Vector tip_load_shape(double L, double y_tip, double z_tip) const;
 
 private:
-  [[nodiscard]] elem::SpatialKinematics spatial_kinematics(int e, const db::AxialState& s) const;
+  /// Element e's kinematics at s; root: the kinematics of root_element_ at s (X_t = d(root)).
+  [[nodiscard]] elem::SpatialKinematics spatial_kinematics(
+      int e, const db::AxialState& s, const elem::ElementKinematics& root) const;
   /// Adds each plane's C_p at s to out.C (physical damping only).
   [[nodiscard]] FormResult add_damping(const db::AxialState& s, SystemMatrices& out) const;
-  static void scatter(const std::array<la::Index, 8>& d, const elem::SpatialMatrices& em,
+  static void scatter(const std::array<la::Index, 8>& d, const elem::SpatialStepMatrices& em,
                       SystemMatrices& out);
 
   db::Model model_;
@@ -92,6 +97,7 @@ private:
   std::vector<la::Index> free_of_;               // unconstrained → free (−1: constrained)
   std::vector<std::array<la::Index, 8>> dofs_;   // per element, free indices (−1: constrained)
   la::Index n_free_ = 0;
+  la::Index bandwidth_ = 0;                      // max |i − j| over each element's free DOFs
 };
 
 }  // namespace flexb::dyn

@@ -284,6 +284,254 @@ void check_inputs(const SpatialKinematics& kin, const SpatialProperties& props,
 
 la::Matrix8 sym(const la::Matrix8& a) { return 0.5 * (a + a.transpose()); }
 
+// --- The step subset (spatial_step_matrices) ---
+// With N_z = S N_y, S = diag(1, −1, 1, −1) (6.3), every z-plane vector is S times the y plane's
+// with the same scalars, so a zz block is S A S, a zy block S A and a yz block A S of a y-plane
+// moment A. From the definitions in spatial_element.hpp (c = 2ω_x W, B = Ṅ + ḋN'):
+//   c3.zy = 2ω_x S m_yy,  ½ċ3.zy = S (ω̇_x m_yy + ω_x ṁ_yy),  k6 + k7: zy = c B_z N_yᵀ,
+//   −sym(k6 + k7).zy = ω_x S (c2 − c2ᵀ)_yy,  sym(k8).zy = ω_y ω_z S m_yy,
+// each yz block minus (c3, ċ3) or plus (the symmetric parts) the transpose; k3, k5 and the
+// strain energy are plane-diagonal with the plane's own coefficient.
+
+/// The cubics of (3.16) in ξ at the step's points (shape_functions at l = 1: N = φ, N' = φ',
+/// N'' = φ'', ∂N/∂l = γ): column q of each matrix at Gauss point q, and the tip ξ = 1.
+struct StepCubics {
+  la::Matrix4 phi, phi_x, phi_xx, gamma;  ///< at the four Gauss points (columns)
+  la::Vector4 xi, w;                      ///< the Gauss nodes and weights
+  la::Vector4 tip_phi, tip_phi_x, tip_phi_xx, tip_gamma;  ///< at ξ = 1
+};
+
+StepCubics step_cubics() {
+  StepCubics c;
+  for (std::size_t q = 0; q < 4; ++q) {
+    const ShapeFunctions s = shape_functions(kGauss[q].xi, 1.0);
+    const auto j = static_cast<la::Index>(q);
+    c.phi.col(j) = s.N;
+    c.phi_x.col(j) = s.N_x;
+    c.phi_xx.col(j) = s.N_xx;
+    c.gamma.col(j) = s.N_l;
+    c.xi(j) = kGauss[q].xi;
+    c.w(j) = kGauss[q].w;
+  }
+  const ShapeFunctions t = shape_functions(1.0, 1.0);
+  c.tip_phi = t.N;
+  c.tip_phi_x = t.N_x;
+  c.tip_phi_xx = t.N_xx;
+  c.tip_gamma = t.N_l;
+  return c;
+}
+
+const StepCubics kStepCubics = step_cubics();  // immutable after start-up
+
+/// The y plane's vectors N, N', N'', B = Ṅ + ḋN', Ṅ|ξ, Ḃ|ξ (as plane_at gives them), at the
+/// four Gauss points (column q each) or, with 4 × 1 inputs, at one point. With P = diag(1, l, 1,
+/// l), Q = P/l, E = diag(1, 0, 1, 0): N = Pφ, N' = Qφ', N'' = Qφ''/l, ∂N/∂l|x = Qγ,
+/// Ṅ|ξ = l̇ (I − E) φ, Ḃ|ξ = l̈ Qγ + d̈ N' − (l̇/l) E B.
+template <class M>
+struct StepVectors {
+  M N, N_x, N_xx, B, N_rate, B_rate;
+};
+
+template <class M>
+StepVectors<M> step_vectors(const M& phi, const M& phi_x, const M& phi_xx, const M& gamma,
+                            const SpatialKinematics& kin) {
+  const double l = kin.l;
+  const double il = 1.0 / l;
+  const la::Vector4 p(1.0, l, 1.0, l);
+  const la::Vector4 q(il, 1.0, il, 1.0);
+  const la::Vector4 odd(0.0, 1.0, 0.0, 1.0);
+  const la::Vector4 even(1.0, 0.0, 1.0, 0.0);
+  StepVectors<M> v;
+  v.N = p.asDiagonal() * phi;
+  v.N_x = q.asDiagonal() * phi_x;
+  v.N_xx = (il * q).asDiagonal() * phi_xx;
+  const M N_l = q.asDiagonal() * gamma;
+  v.B = kin.l_dot * N_l + kin.d_dot * v.N_x;
+  v.N_rate = kin.l_dot * (odd.asDiagonal() * phi);
+  v.B_rate = kin.l_ddot * N_l + kin.d_ddot * v.N_x - (kin.l_dot * il) * (even.asDiagonal() * v.B);
+  return v;
+}
+
+/// The y-plane moments of one element (the z plane's follow with S).
+struct StepMoments {
+  la::Matrix4 nn;    ///< Σ W NNᵀ = m_yy
+  la::Matrix4 e;     ///< Σ (½Ẇ N + W Ṅ|ξ) Nᵀ: ṁ_yy = e + eᵀ
+  la::Matrix4 c2;    ///< Σ W NBᵀ = c2_yy
+  la::Matrix4 c2k1;  ///< Σ N(Ẇ B + W Ḃ|ξ)ᵀ + W(Ṅ|ξ − B)Bᵀ = (ċ2 − k1)_yy
+  la::Matrix4 kxx;   ///< Σ w l N''N''ᵀ (k_yy / EI_z)
+  la::Matrix4 g;     ///< Σ F N'N'ᵀ = (k2 + k4 − k5)_yy
+  std::array<la::Vector4, 2> r;  ///< r_eq by plane, the z plane's times S
+};
+
+/// The coefficient F of N'N'ᵀ in k2 + k4 − k5 at a Gauss point (weight w l, x from the left
+/// node).
+double axial_coefficient(const double wl, const double x, const SpatialKinematics& kin,
+                         const SpatialProperties& props, const RigidBodyMotion& mo,
+                         const SpatialTerms& terms, const bool rotation) {
+  const double outboard_mass = props.rho_A * (kin.d - x) + terms.tip_mass;  // beyond x, kg
+  double F = 0.0;
+  if (terms.axial_load) {
+    F += wl * kin.L_ddot * outboard_mass;
+  }
+  if (mo.a_x != 0.0) {
+    F += wl * mo.a_x * outboard_mass;
+  }
+  if (rotation) {
+    const double spin2 = mo.omega[1] * mo.omega[1] + mo.omega[2] * mo.omega[2];
+    const double x_tip = kin.X0 + kin.d;
+    const double P = kin.X0 + x;
+    F -= wl * spin2 * (terms.tip_mass * x_tip + 0.5 * props.rho_A * (x_tip - P) * (x_tip + P));
+  }
+  return F;
+}
+
+/// The coefficients of r1 − ṙ2 at one point, per plane: W f (B − Ṅ|ξ) + (W h − Ẇ f − W ḟ) N,
+/// for the weight W, its rate Ẇ and the point's X coordinate P and rate Ṗ.
+struct LoadWeights {
+  double wf_y, wf_z;  ///< W f of each plane (times B − Ṅ|ξ)
+  double n_y, n_z;    ///< W h − Ẇ f − W ḟ of each plane (times N)
+};
+
+LoadWeights load_weights(const double W, const double W_rate, const double P, const double P_rate,
+                         const RigidBodyMotion& mo, const double axial_speed) {
+  const LoadCoefficients c = load_coefficients(mo, axial_speed, P, P_rate);
+  return {W * c.f_y, W * c.f_z, W * c.h_y - W_rate * c.f_y - W * c.f_y_rate,
+          W * c.h_z - W_rate * c.f_z - W * c.f_z_rate};
+}
+
+/// The moments of the four Gauss points (a product over the points each: Σ_q a_q W_q b_qᵀ =
+/// A diag(W) Bᵀ).
+void gauss_moments(const SpatialKinematics& kin, const SpatialProperties& props,
+                   const RigidBodyMotion& mo, const SpatialTerms& terms, const bool rotation,
+                   const bool loads, StepMoments& a) {
+  const StepCubics& c = kStepCubics;
+  const double l = kin.l;
+  const StepVectors<la::Matrix4> v = step_vectors(c.phi, c.phi_x, c.phi_xx, c.gamma, kin);
+  const la::Vector4 W = (props.rho_A * l) * c.w;
+  const la::Vector4 W_rate = (props.rho_A * kin.l_dot) * c.w;
+  const la::Matrix4 nW = v.N * W.asDiagonal();
+  a.nn.noalias() = nW * v.N.transpose();
+  a.e.noalias() = (0.5 * v.N * W_rate.asDiagonal() + v.N_rate * W.asDiagonal()) * v.N.transpose();
+  a.c2.noalias() = nW * v.B.transpose();
+  a.c2k1.noalias() = v.N * (v.B * W_rate.asDiagonal() + v.B_rate * W.asDiagonal()).transpose();
+  a.c2k1.noalias() += ((v.N_rate - v.B) * W.asDiagonal()) * v.B.transpose();
+  la::Vector4 F;
+  for (la::Index q = 0; q < 4; ++q) {
+    F(q) = axial_coefficient(c.w(q) * l, c.xi(q) * l, kin, props, mo, terms, rotation);
+  }
+  a.kxx.noalias() = (v.N_xx * (l * c.w).asDiagonal()) * v.N_xx.transpose();
+  a.g.noalias() = (v.N_x * F.asDiagonal()) * v.N_x.transpose();
+  a.r = {la::Vector4::Zero(), la::Vector4::Zero()};
+  if (loads) {
+    la::Matrix4 lw;  // columns: W f_y, W f_z, W h_y − Ẇ f_y − W ḟ_y, … of each point (rows)
+    for (la::Index q = 0; q < 4; ++q) {
+      const LoadWeights lq = load_weights(W(q), W_rate(q), kin.X0 + c.xi(q) * l,
+                                          kin.X0_dot + c.xi(q) * kin.l_dot, mo, kin.axial_speed);
+      lw.row(q) << lq.wf_y, lq.wf_z, lq.n_y, lq.n_z;
+    }
+    const la::Matrix4 d = v.B - v.N_rate;
+    a.r[0].noalias() = d * lw.col(0) + v.N * lw.col(2);
+    a.r[1].noalias() = d * lw.col(1) + v.N * lw.col(3);
+  }
+}
+
+/// The tip mass's point terms at ξ = 1 (weight m̂, rate 0), added to the moments.
+void add_tip_moments(const SpatialKinematics& kin, const RigidBodyMotion& mo, const double m_tip,
+                     const bool loads, StepMoments& a) {
+  const StepCubics& c = kStepCubics;
+  const StepVectors<la::Vector4> v =
+      step_vectors<la::Vector4>(c.tip_phi, c.tip_phi_x, c.tip_phi_xx, c.tip_gamma, kin);
+  const la::Vector4 wn = m_tip * v.N;
+  a.nn.noalias() += wn * v.N.transpose();
+  a.e.noalias() += (m_tip * v.N_rate) * v.N.transpose();
+  a.c2.noalias() += wn * v.B.transpose();
+  a.c2k1.noalias() += v.N * (m_tip * v.B_rate).transpose();
+  a.c2k1.noalias() += (m_tip * (v.N_rate - v.B)) * v.B.transpose();
+  if (loads) {
+    const LoadWeights lw =
+        load_weights(m_tip, 0.0, kin.X0 + kin.l, kin.X0_dot + kin.l_dot, mo, kin.axial_speed);
+    const la::Vector4 d = v.B - v.N_rate;
+    a.r[0].noalias() += lw.wf_y * d + lw.n_y * v.N;
+    a.r[1].noalias() += lw.wf_z * d + lw.n_z * v.N;
+  }
+}
+
+/// s_j of S = diag(1, −1, 1, −1).
+constexpr std::array<double, 4> kZSign{1.0, -1.0, 1.0, -1.0};
+
+/// Writes block (plane PI, plane PJ) of an 8×8 matrix: out(2i + PI, 2j + PJ) = f s_i s_j b(i, j),
+/// s the sign of S for a z-plane index (1 for a y-plane one).
+template <int PI, int PJ>
+void put_block(const la::Matrix4& b, la::Matrix8& out, const double f = 1.0) {
+  double* o = out.data();
+  const double* in = b.data();
+#pragma GCC unroll 4
+  for (int j = 0; j < 4; ++j) {
+    const double sj = PJ == 1 ? kZSign[static_cast<std::size_t>(j)] : 1.0;
+#pragma GCC unroll 4
+    for (int i = 0; i < 4; ++i) {
+      const double si = PI == 1 ? kZSign[static_cast<std::size_t>(i)] : 1.0;
+      o[8 * spatial_dof(PJ, j) + spatial_dof(PI, i)] = f * si * sj * in[4 * j + i];  // col-major
+    }
+  }
+}
+
+/// Zeroes block (plane PI, plane PJ) of an 8×8 matrix.
+template <int PI, int PJ>
+void zero_block(la::Matrix8& out) {
+  double* o = out.data();
+#pragma GCC unroll 4
+  for (int j = 0; j < 4; ++j) {
+#pragma GCC unroll 4
+    for (int i = 0; i < 4; ++i) {
+      o[8 * spatial_dof(PJ, j) + spatial_dof(PI, i)] = 0.0;
+    }
+  }
+}
+
+void step_from_moments(const StepMoments& a, const SpatialProperties& props,
+                       const RigidBodyMotion& mo, const bool rotation, SpatialStepMatrices& out) {
+  const auto& w = mo.omega;
+  const la::Matrix4 m_dot = a.e + a.e.transpose();
+  const la::Matrix4 skew = a.c2 - a.c2.transpose();
+  const la::Matrix4 c = m_dot + skew;
+  const la::Matrix4 k_common = a.c2k1 - a.g;
+  la::Matrix4 k_y = props.EI_z * a.kxx + k_common;
+  la::Matrix4 k_z = props.EI_y * a.kxx + k_common;
+  la::Matrix4 c_zy;  // the coupling blocks: zero without rotation
+  la::Matrix4 k_zy;
+  la::Matrix4 k_yz;
+  if (!rotation) {
+    c_zy.setZero();
+    k_zy.setZero();
+    k_yz.setZero();
+  } else {
+    k_y -= (w[0] * w[0] + w[2] * w[2]) * a.nn;
+    k_z -= (w[0] * w[0] + w[1] * w[1]) * a.nn;
+    c_zy = (2.0 * w[0]) * a.nn;
+    const la::Matrix4 half_c3_dot = mo.omega_dot[0] * a.nn + w[0] * m_dot;
+    const la::Matrix4 k8 = (w[1] * w[2]) * a.nn;
+    k_zy = half_c3_dot + w[0] * skew + k8;
+    k_yz = -half_c3_dot - w[0] * skew + k8;
+  }
+  put_block<0, 0>(a.nn, out.m);
+  put_block<1, 1>(a.nn, out.m);
+  zero_block<0, 1>(out.m);  // m has no coupling blocks
+  zero_block<1, 0>(out.m);
+  put_block<0, 0>(c, out.c_eq);
+  put_block<1, 1>(c, out.c_eq);
+  put_block<0, 1>(c_zy, out.c_eq, -1.0);  // c3.yz = −(c3.zy)ᵀ, m_yy symmetric
+  put_block<1, 0>(c_zy, out.c_eq);
+  put_block<0, 0>(k_y, out.k_eq);
+  put_block<1, 1>(k_z, out.k_eq);
+  put_block<0, 1>(k_yz, out.k_eq);
+  put_block<1, 0>(k_zy, out.k_eq);
+  for (int j = 0; j < 4; ++j) {
+    out.r_eq(spatial_dof(0, j)) = a.r[0](j);
+    out.r_eq(spatial_dof(1, j)) = kZSign[static_cast<std::size_t>(j)] * a.r[1](j);
+  }
+}
+
 }  // namespace
 
 void spatial_element(const SpatialKinematics& kin, const SpatialProperties& props,
@@ -338,6 +586,20 @@ SpatialMatrices spatial_element(const SpatialKinematics& kin, const SpatialPrope
   SpatialMatrices out;
   spatial_element(kin, props, motion, terms, out);
   return out;
+}
+
+void spatial_step_matrices(const SpatialKinematics& kin, const SpatialProperties& props,
+                           const RigidBodyMotion& motion, const SpatialTerms& terms,
+                           SpatialStepMatrices& out) {
+  check_inputs(kin, props, motion, terms);
+  const bool rotation = any_nonzero(motion.omega) || any_nonzero(motion.omega_dot);
+  const bool loads = rotation || any_nonzero(motion.V) || any_nonzero(motion.V_dot);
+  StepMoments a;
+  gauss_moments(kin, props, motion, terms, rotation, loads, a);
+  if (terms.tip_element && terms.tip_mass > 0.0) {
+    add_tip_moments(kin, motion, terms.tip_mass, loads, a);
+  }
+  step_from_moments(a, props, motion, rotation, out);
 }
 
 }  // namespace flexb::elem

@@ -108,6 +108,25 @@ void spatial_element(const SpatialKinematics& kin, const SpatialProperties& prop
                                               const RigidBodyMotion& motion,
                                               const SpatialTerms& terms);
 
+/// What a time step assembles of one spatial element (NFR-SPAT-3): its m, c_eq, k_eq, r_eq
+/// (6.59), as SpatialMatrices holds them.
+struct SpatialStepMatrices {
+  la::Matrix8 m;     ///< kg (with the tip mass)
+  la::Matrix8 c_eq;  ///< kg/s
+  la::Matrix8 k_eq;  ///< N/m
+  la::Vector8 r_eq;  ///< N (zero when the frame neither rotates nor translates)
+};
+
+/// As spatial_element() but only m, c_eq, k_eq, r_eq, in one pass: N_z = S N_y with
+/// S = diag(1, −1, 1, −1) (6.3), so every block of the four is S-signed combinations of seven
+/// moments of the y plane (Σ W NNᵀ, Σ W NBᵀ, …) summed over the Gauss points and the tip mass,
+/// without the 19 intermediate matrices. Equal to spatial_element() to round-off (the same
+/// products in another association: tests/element_matrices). Pre and exceptions as
+/// spatial_element(); the same terms are formed under the same conditions.
+void spatial_step_matrices(const SpatialKinematics& kin, const SpatialProperties& props,
+                           const RigidBodyMotion& motion, const SpatialTerms& terms,
+                           SpatialStepMatrices& out);
+
 /// The index in {χ} (6.6) of local DOF j ∈ {0: deflection at node 1, 1: slope at node 1,
 /// 2: deflection at node 2, 3: slope at node 2} of plane p ∈ {0: y, 1: z}.
 [[nodiscard]] constexpr int spatial_dof(const int plane, const int j) { return 2 * j + plane; }

@@ -71,15 +71,21 @@ enum class StepStorage {
 /// Largest n factorised by the fixed-loop kernel.
 inline constexpr Index kStepSmallDense = 16;
 
+/// When a StepSolver of n > kStepSmallDense stores its matrix banded (kl, ku its bandwidths).
+enum class BandRule {
+  quarter,  ///< kl + ku + 1 ≤ n/4
+  half,     ///< as quarter, or n ≥ 2 kStepSmallDense and kl + ku + 1 ≤ n/2
+};
+
 /// LU factorisation with partial pivoting for a sequence of n×n systems (time stepping): the
 /// storage is sized once; factor() picks, from the matrix's bandwidth, LAPACK's banded LU
-/// (n > kStepSmallDense and kl + ku + 1 ≤ n/4), the fixed-loop dense kernel (n ≤
-/// kStepSmallDense) or Eigen's dense LU. No heap allocation after the first factor() unless the
+/// (n > kStepSmallDense and the band rule: kl + ku + 1 ≤ n/4, or with BandRule::half also
+/// ≤ n/2 for n ≥ 32), the fixed-loop dense kernel (n ≤ kStepSmallDense) or Eigen's dense LU. No heap allocation after the first factor() unless the
 /// bandwidth grows. Move-only.
 class StepSolver {
 public:
   /// Pre: n ≥ 1 (InvalidArgument).
-  explicit StepSolver(Index n);
+  explicit StepSolver(Index n, BandRule rule = BandRule::quarter);
   ~StepSolver();
   StepSolver(const StepSolver&) = delete;
   StepSolver& operator=(const StepSolver&) = delete;

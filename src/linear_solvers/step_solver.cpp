@@ -148,6 +148,7 @@ constexpr auto kSmallSolve = solve_table(std::make_integer_sequence<Index, kStep
 
 struct StepSolver::Impl {
   Index n = 0;
+  BandRule rule = BandRule::quarter;
   StepStorage storage = StepStorage::dense_small;
   Index kl = 0;
   Index ku = 0;
@@ -193,9 +194,10 @@ void StepSolver::Impl::factor_banded(const Matrix& a) {
   band_singular = info > 0;
 }
 
-StepSolver::StepSolver(const Index n) : impl_(std::make_unique<Impl>()) {
+StepSolver::StepSolver(const Index n, const BandRule rule) : impl_(std::make_unique<Impl>()) {
   require(n >= 1, "StepSolver", "n", static_cast<double>(n), "a size >= 1");
   impl_->n = n;
+  impl_->rule = rule;
   impl_->band_piv.resize(static_cast<std::size_t>(n));
   if (n <= kStepSmallDense) {
     impl_->dense = Matrix::Zero(n, n);
@@ -224,7 +226,8 @@ void StepSolver::Impl::factor_with(const Matrix& a) {
     storage = StepStorage::dense_small;
     dense = a;
     kSmallLu[static_cast<std::size_t>(n - 1)](dense.data(), small_piv.data());
-  } else if (4 * (kl + ku + 1) <= n) {
+  } else if (4 * (kl + ku + 1) <= n ||
+             (rule == BandRule::half && n >= 2 * kStepSmallDense && 2 * (kl + ku + 1) <= n)) {
     storage = StepStorage::banded;
     factor_banded(a);
   } else {

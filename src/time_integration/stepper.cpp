@@ -148,7 +148,8 @@ bool band_equal(const la::Matrix& a, const la::Matrix& other, const la::Index b)
 
 Stepper::Stepper(dyn::SystemMatrices initial, const dyn::SecondOrderSystem& system,
                  const Family& f)
-    : system_(system), f_(f), mats_(std::move(initial)), lu_(system.n_dofs()),
+    : system_(system), f_(f), mats_(std::move(initial)),
+      lu_(system.n_dofs(), la::BandRule::half),
       band_(std::clamp<la::Index>(system.bandwidth(), 0, system.n_dofs() - 1)) {
   const la::Index n = system.n_dofs();
   rhs_ = la::zeros(n);

@@ -67,6 +67,10 @@ private:
   const dyn::SecondOrderSystem& system_;
   Family f_;
   dyn::SystemMatrices mats_;
+  // The effective matrix's LU: band storage also when the band fills up to half of it at
+  // n ≥ 32 (la::BandRule::half; the spatial beam's half-bandwidth 7 at 32 DOFs: LAPACK's
+  // dgbtrf took 1.2 µs, Eigen's dense LU 3.3 µs). Smaller systems and those whose band fits
+  // the n/4 rule (the planar beams', half-bandwidth 3) keep their storage.
   la::StepSolver lu_;
   la::Index band_;       // the system's half-bandwidth (dyn::SecondOrderSystem::bandwidth)
   la::Matrix s_matrix_;

@@ -9,8 +9,10 @@
 #include "contracts/contracts.hpp"
 #include "flexb_test_support.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
@@ -420,3 +422,115 @@ TEST(PlanarRotation, EqualsTheSpatialElementsYPlane) {
 }
 
 }  // namespace
+
+namespace {
+
+/// A fixed pseudo-random sequence (SplitMix64), uniform in [lo, hi): the instants of the step
+/// subset's test are random-ish but the same on every run.
+class StepDraws {
+public:
+  double next(const double lo, const double hi) {
+    state_ += 0x9E3779B97F4A7C15ULL;
+    std::uint64_t z = state_;
+    z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31U;
+    return lo + (hi - lo) * static_cast<double>(z >> 11U) * 0x1.0p-53;
+  }
+
+private:
+  std::uint64_t state_ = 0x2545F4914F6CDD1DULL;
+};
+
+/// A frame motion drawn for trial `trial`: every component non-zero in most trials, no rotation
+/// in every fifth (a translation only), no motion at all in every seventh, a_x = 0 in every third.
+RigidBodyMotion drawn_motion(StepDraws& draw, const int trial) {
+  RigidBodyMotion mo;
+  for (std::size_t i = 0; i < 3; ++i) {
+    mo.omega[i] = draw.next(-2.0, 2.0);
+    mo.omega_dot[i] = draw.next(-3.0, 3.0);
+    mo.V[i] = draw.next(-1.0, 1.0);
+    mo.V_dot[i] = draw.next(-2.0, 2.0);
+  }
+  mo.a_x = trial % 3 == 0 ? 0.0 : draw.next(-4.0, 4.0);
+  if (trial % 5 == 0 || trial % 7 == 0) {
+    mo.omega = {};
+    mo.omega_dot = {};
+  }
+  if (trial % 7 == 0) {
+    mo.V = {};
+    mo.V_dot = {};
+  }
+  return mo;
+}
+
+/// The largest entry of every matrix (or of every load vector) of the general path's set.
+double largest_term(const SpatialMatrices& g) {
+  double scale = 0.0;
+  for (const Matrix8* a : {&g.m, &g.k, &g.k1, &g.k2, &g.k3, &g.k4, &g.k5, &g.k6, &g.k7, &g.k8,
+                           &g.c2, &g.c3, &g.m_dot, &g.c2_dot, &g.c3_dot}) {
+    scale = std::max(scale, a->cwiseAbs().maxCoeff());
+  }
+  return scale;
+}
+
+double largest_load(const SpatialMatrices& g) {
+  return std::max({g.r1.cwiseAbs().maxCoeff(), g.r2_dot.cwiseAbs().maxCoeff()});
+}
+
+}  // namespace
+
+// @req NFR-SPAT-3 R-SPATEL-6
+// The step's one-pass subset (elem::spatial_step_matrices) equals the general path's m, c_eq,
+// k_eq and r_eq on 200 random-ish instants: l in [0.01, 3] m, every rate of either sign, X0 and
+// the axial speed of either sign, ρA, EI_y, EI_z (zero in some trials), the rotation on (every
+// component of ω, ω̇, V, V̇ non-zero) in most trials, a translation only or no motion in others,
+// a_x zero or not, k2 formed or not, a tip mass on the element or not. Bound: the two paths sum
+// the same products in another association (the subset forms y-plane moments and signs them for
+// the z plane), so an entry differs by a few units of round-off of the largest term entering
+// it: 64 ε × the largest entry of the general path's matrices (of r1, ṙ2 for r_eq); the entries
+// of k_eq cancel far below their terms, so the bound is relative to the terms, not the result.
+// Where the general path forms a term exactly zero (no rotation: the coupling blocks; no motion:
+// r_eq) the subset does too, bit for bit. Pre-conditions: as spatial_element (one check each
+// way, both throw).
+TEST(SpatialElement, StepMatricesEqualTheGeneralPath) {
+  constexpr double kUlps = 64.0 * std::numeric_limits<double>::epsilon();
+  StepDraws draw;
+  for (int trial = 0; trial < 200; ++trial) {
+    const SpatialKinematics kin{draw.next(0.01, 3.0),  draw.next(-0.5, 0.5),
+                                draw.next(-2.0, 2.0),  draw.next(0.0, 5.0),
+                                draw.next(-0.5, 0.5),  draw.next(-2.0, 2.0),
+                                draw.next(-1.0, 4.0),  draw.next(-0.5, 0.5),
+                                draw.next(-0.6, 0.6),  draw.next(-3.0, 3.0)};
+    const SpatialProperties props{draw.next(0.01, 10.0),
+                                  trial % 11 == 0 ? 0.0 : draw.next(0.05, 20.0),
+                                  trial % 13 == 0 ? 0.0 : draw.next(0.05, 20.0)};
+    const RigidBodyMotion mo = drawn_motion(draw, trial);
+    const SpatialTerms terms{trial % 2 == 0, trial % 4 == 3 ? 0.0 : draw.next(0.0, 2.0),
+                             trial % 3 != 1};
+    const SpatialMatrices g = spatial_element(kin, props, mo, terms);
+    flexb::elem::SpatialStepMatrices f;
+    flexb::elem::spatial_step_matrices(kin, props, mo, terms, f);
+    const double scale = largest_term(g);
+    EXPECT_LE((f.m - g.m).cwiseAbs().maxCoeff(), kUlps * scale) << "trial " << trial;
+    EXPECT_LE((f.c_eq - g.c_eq).cwiseAbs().maxCoeff(), kUlps * scale) << "trial " << trial;
+    EXPECT_LE((f.k_eq - g.k_eq).cwiseAbs().maxCoeff(), kUlps * scale) << "trial " << trial;
+    EXPECT_LE((f.r_eq - g.r_eq).cwiseAbs().maxCoeff(), kUlps * largest_load(g))
+        << "trial " << trial;
+    if (!g.rotation) {
+      for (const Matrix8* a : {&f.m, &f.c_eq, &f.k_eq}) {
+        EXPECT_EQ(block(*a, 0, 1), Matrix4::Zero()) << "trial " << trial;
+        EXPECT_EQ(block(*a, 1, 0), Matrix4::Zero()) << "trial " << trial;
+      }
+    }
+    if (!g.rotation && !g.translation) {
+      EXPECT_EQ(f.r_eq, Vector8::Zero()) << "trial " << trial;
+    }
+  }
+  flexb::elem::SpatialStepMatrices f;
+  EXPECT_THROW(flexb::elem::spatial_step_matrices({0.0}, kProps, {}, {}, f),
+               flexb::InvalidArgument);
+  EXPECT_THROW(flexb::elem::spatial_step_matrices(protruding(0.0, 1, 2), kProps, {},
+                                                  {false, -1.0, true}, f),
+               flexb::InvalidArgument);
+}

@@ -348,6 +348,39 @@ TEST(LinearSolvers, StepSolverAgreesWithDenseLuForEveryStorage) {
   }
 }
 
+// The band rule (BandRule::half, the time step's): a matrix whose band fills more than a
+// quarter but at most half of it is stored banded from n = 32 (kl = ku = 7, the spatial beam's
+// 32 DOFs; kl = 3, ku = 9 unsymmetric at n = 48), while the default rule and a smaller n keep
+// Eigen's dense LU (n = 24, kl = ku = 5) and a band within n/4 is banded under both (n = 40,
+// kl = ku = 3). Expected: as the test above — the solution equals the dense LU's to
+// kSolverRoundOff relative (both backward-stable partial-pivot LUs of an O(1)-conditioned
+// matrix), and the default rule's storage is the one it was.
+// @req R-LA-4 NFR-SPAT-3
+TEST(LinearSolvers, StepSolverHalfBandRuleStoresWiderBandsBanded) {
+  struct Case {
+    la::Index n, kl, ku;
+    la::StepStorage half, quarter;
+  };
+  for (const Case c : {Case{32, 7, 7, la::StepStorage::banded, la::StepStorage::dense},
+                       Case{48, 3, 9, la::StepStorage::banded, la::StepStorage::dense},
+                       Case{24, 5, 5, la::StepStorage::dense, la::StepStorage::dense},
+                       Case{40, 3, 3, la::StepStorage::banded, la::StepStorage::banded}}) {
+    la::StepSolver half(c.n, la::BandRule::half);
+    la::StepSolver quarter(c.n);
+    const la::Matrix a = random_banded(c.n, c.kl, c.ku);
+    const la::Vector b = la::Vector::Random(c.n);
+    half.factor(a, c.kl, c.ku);
+    quarter.factor(a, c.kl, c.ku);
+    EXPECT_EQ(half.storage(), c.half) << "n = " << c.n;
+    EXPECT_EQ(quarter.storage(), c.quarter) << "n = " << c.n;
+    ASSERT_EQ(half.pivot_status(), la::Status::success);
+    la::Vector x;
+    half.solve(b, x);
+    const la::Vector x_dense = la::LuSolver(a).solve(b);
+    EXPECT_LE((x - x_dense).norm(), kSolverRoundOff * x_dense.norm()) << "n = " << c.n;
+  }
+}
+
 // Singular matrices through each kernel: an exactly zero column (gbtrf's info > 0, a zero
 // pivot of the fixed-loop kernel) and an exactly zero row (singular whatever the scaling) give
 // numerical_issue from pivot_status; a column 1e-17 times the others is singular only by its
