@@ -353,7 +353,7 @@ StepVectors<M> step_vectors(const M& phi, const M& phi_x, const M& phi_xx, const
 }
 
 /// The y-plane moments of one element (the z plane's follow with S).
-struct StepMoments {
+struct SpatialStepMoments {
   la::Matrix4 nn;    ///< Σ W NNᵀ = m_yy
   la::Matrix4 e;     ///< Σ (½Ẇ N + W Ṅ|ξ) Nᵀ: ṁ_yy = e + eᵀ
   la::Matrix4 c2;    ///< Σ W NBᵀ = c2_yy
@@ -403,7 +403,7 @@ LoadWeights load_weights(const double W, const double W_rate, const double P, co
 /// A diag(W) Bᵀ).
 void gauss_moments(const SpatialKinematics& kin, const SpatialProperties& props,
                    const RigidBodyMotion& mo, const SpatialTerms& terms, const bool rotation,
-                   const bool loads, StepMoments& a) {
+                   const bool loads, SpatialStepMoments& a) {
   const StepCubics& c = kStepCubics;
   const double l = kin.l;
   const StepVectors<la::Matrix4> v = step_vectors(c.phi, c.phi_x, c.phi_xx, c.gamma, kin);
@@ -437,7 +437,7 @@ void gauss_moments(const SpatialKinematics& kin, const SpatialProperties& props,
 
 /// The tip mass's point terms at ξ = 1 (weight m̂, rate 0), added to the moments.
 void add_tip_moments(const SpatialKinematics& kin, const RigidBodyMotion& mo, const double m_tip,
-                     const bool loads, StepMoments& a) {
+                     const bool loads, SpatialStepMoments& a) {
   const StepCubics& c = kStepCubics;
   const StepVectors<la::Vector4> v =
       step_vectors<la::Vector4>(c.tip_phi, c.tip_phi_x, c.tip_phi_xx, c.tip_gamma, kin);
@@ -489,7 +489,7 @@ void zero_block(la::Matrix8& out) {
   }
 }
 
-void step_from_moments(const StepMoments& a, const SpatialProperties& props,
+void step_from_moments(const SpatialStepMoments& a, const SpatialProperties& props,
                        const RigidBodyMotion& mo, const bool rotation, SpatialStepMatrices& out) {
   const auto& w = mo.omega;
   const la::Matrix4 m_dot = a.e + a.e.transpose();
@@ -594,7 +594,7 @@ void spatial_step_matrices(const SpatialKinematics& kin, const SpatialProperties
   check_inputs(kin, props, motion, terms);
   const bool rotation = any_nonzero(motion.omega) || any_nonzero(motion.omega_dot);
   const bool loads = rotation || any_nonzero(motion.V) || any_nonzero(motion.V_dot);
-  StepMoments a;
+  SpatialStepMoments a;
   gauss_moments(kin, props, motion, terms, rotation, loads, a);
   if (terms.tip_element && terms.tip_mass > 0.0) {
     add_tip_moments(kin, motion, terms.tip_mass, loads, a);
