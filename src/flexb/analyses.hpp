@@ -9,11 +9,13 @@
 #include "output/output.hpp"
 #include "problem_definition/scene.hpp"
 #include "stability_analysis/families.hpp"
+#include "stability_analysis/frozen_modes.hpp"
 #include "stability_analysis/stability_analysis.hpp"
 #include "time_integration/time_integration.hpp"
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace flexb::cli {
@@ -26,11 +28,17 @@ struct Study {
   int elements = 0;
   double speed_per_U = 0.0;  ///< |L̇| per unit U at the frozen length, m/s (0: a pipe, no units)
   double scene_U = 0.0;      ///< the scene's own U = L L̇ √(ρA/EI) at t_start (beam)
+  bool spatial = false;      ///< a spatial scene (beam.model = "spatial"): U of EI_z
+  /// A spatial scene whose planes decouple over the sweep (no rotation, or about Z alone):
+  /// each plane's family (stab::restricted_family of family), swept apart; empty otherwise.
+  std::vector<std::pair<stab::ModePlane, stab::FrozenFamily>> planes;
 };
 
 /// The study of flexb stability: modes < 0 for the default (3 for beams, 2 for pipes), step the
 /// largest sweep step in U. Every beam profile is frozen at stability.frozen_L (option (a), or
-/// the parabolic family). Throws SceneError when the scene has no [stability] table.
+/// the parabolic family); a spatial scene's at frozen_L with the frame's ω, ω̇ of time.start
+/// held (option (a) only). Throws SceneError when the scene has no [stability] table, or a
+/// spatial scene a parabolic profile.
 [[nodiscard]] Study study_of(const scene::Scene& s, int modes, double step);
 
 /// The integration options of a scene's [time] table (no stop request).

@@ -426,19 +426,62 @@ int finish(const RunOptions& o, const scene::Scene& s, const std::filesystem::pa
 }
 
 /// The spatial run's history (beam.model = "spatial"): the planar columns t, L, tip_y, energy,
-/// dt, error_estimate, then tip_z (docs/outputs.md). The energy of (4.5) is stated for the
-/// planar beam: its column is NaN and summary.json's energies are null.
+/// dt, error_estimate, then tip_z (docs/outputs.md). The energy is (4.5) of each plane summed:
+/// E = ∫ ½ρA (w_y² + w_z²) + ½EI_z Y_XX² + ½EI_y Z_XX² dX + ½m̂(ẏ_tip² + ż_tip²), w the material's
+/// transverse velocities relative to the frame (Y_t + L̇ Y_X, (3.4)): inv::energy of the x–y
+/// plane's planar model (EI_z) on the state's y, Θ and of the x–z plane's (EI_y) on z, −Φ
+/// (Φ = −z_x, (6.3)). In a rotating frame it is not conserved (the frame's motion does work).
+/// NaN with a tip support, as the planar run's.
 class SpatialRows {
 public:
-  SpatialRows(const dyn::SpatialBeamSystem& system, std::ostream& out)
+  SpatialRows(const dyn::SpatialBeamSystem& system, db::Model z_plane, const bool free_tip,
+              std::ostream& out)
       : model_(system.model()),
+        z_plane_(std::move(z_plane)),
         iy_(system.free_dof(dyn::SpatialBeamSystem::node_dof(model_.tip_node(), 0))),
         iz_(system.free_dof(dyn::SpatialBeamSystem::node_dof(model_.tip_node(), 1))),
-        csv_(out, {"t", "L", "tip_y", "energy", "dt", "error_estimate", "tip_z"}) {}
+        free_tip_(free_tip),
+        csv_(out, {"t", "L", "tip_y", "energy", "dt", "error_estimate", "tip_z"}) {
+    const auto n = static_cast<std::size_t>(model_.n_dofs());
+    to_y_.assign(n, 0);
+    to_z_.assign(n, 0);
+    z_sign_.assign(n, 1.0);
+    for (int node = 0; node < model_.n_nodes(); ++node) {
+      for (int dof = 0; dof < 2; ++dof) {
+        const la::Index k = model_.free_dof(model_.node_dof(node, dof));
+        if (k >= 0) {
+          const auto i = static_cast<std::size_t>(k);
+          to_y_[i] = system.free_dof(dyn::SpatialBeamSystem::node_dof(node, 2 * dof));
+          to_z_[i] = system.free_dof(dyn::SpatialBeamSystem::node_dof(node, 2 * dof + 1));
+          z_sign_[i] = dof == 0 ? 1.0 : -1.0;  // (6.3): Φ = −z_x
+        }
+      }
+    }
+  }
 
   /// The tip's deflections (y, z) in the state y (0 where the DOF is constrained).
   [[nodiscard]] std::array<double, 2> tip(const la::Vector& y) const {
     return {iy_ >= 0 ? y(iy_) : 0.0, iz_ >= 0 ? y(iz_) : 0.0};
+  }
+  /// The energy of both planes at the state x (class comment).
+  [[nodiscard]] double energy(const integ::State& x) const {
+    if (!free_tip_) {
+      return NAN;
+    }
+    const auto n = static_cast<la::Index>(to_y_.size());
+    la::Vector y(n);
+    la::Vector v(n);
+    la::Vector z(n);
+    la::Vector w(n);
+    for (la::Index k = 0; k < n; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      y(k) = x.y(to_y_[i]);
+      v(k) = x.v(to_y_[i]);
+      z(k) = z_sign_[i] * x.y(to_z_[i]);
+      w(k) = z_sign_[i] * x.v(to_z_[i]);
+    }
+    return inv::energy(model_, inv::StateView{x.t, y, v, y}) +
+           inv::energy(z_plane_, inv::StateView{x.t, z, w, z});
   }
   /// Writes the row of state st, reached by the step dt with the estimate error; returns L(t).
   double write(const integ::State& st, const double dt, const double error) {
@@ -448,7 +491,7 @@ public:
     max_abs_z_ = std::max(max_abs_z_, std::abs(yz[1]));
     stats_.last_t = st.t;
     ++stats_.rows;
-    csv_.row({st.t, L, yz[0], NAN, dt, error, yz[1]});
+    csv_.row({st.t, L, yz[0], energy(st), dt, error, yz[1]});
     return L;
   }
   [[nodiscard]] RowStats& stats() noexcept { return stats_; }
@@ -456,8 +499,13 @@ public:
 
 private:
   const db::Model& model_;
+  db::Model z_plane_;
   la::Index iy_;
   la::Index iz_;
+  bool free_tip_;
+  std::vector<la::Index> to_y_;  // planar free DOF → spatial free DOF in the y plane
+  std::vector<la::Index> to_z_;  // … in the z plane
+  std::vector<double> z_sign_;   // +1 for z, −1 for Φ
   out::CsvWriter csv_;
   RowStats stats_;
   double max_abs_z_ = 0.0;
@@ -470,7 +518,8 @@ integ::Summary write_spatial_run(const scene::Scene& s, const integ::Options& op
   const SpatialRun run = spatial_run_of(s);
   const std::filesystem::path csv_path = w.dir / "history.csv";
   out::AtomicFile history(csv_path);
-  SpatialRows rows(run.system, history.stream());
+  SpatialRows rows(run.system, db::Model(scene::out_of_plane_spec(s)),
+                   s.tip.support == scene::Support::free, history.stream());
   const std::array<double, 2> start = rows.tip(run.y0);
   rows.stats().tip_start = start[0];
   out::Progress progress(w.progress, std::cerr);
@@ -481,7 +530,7 @@ integ::Summary write_spatial_run(const scene::Scene& s, const integ::Options& op
   };
   integ::Summary r =
       integ::integrate(run.system, run.y0, la::zeros(run.system.n_dofs()), options, sink,
-                       [](const integ::State&) { return static_cast<double>(NAN); });
+                       [&rows](const integ::State& x) { return rows.energy(x); });
   progress.finish();
   if (r.status != integ::Status::completed && r.steps > 0 && r.final_state.t > rows.stats().last_t) {
     (void)rows.write(r.final_state, r.last_dt, r.last_error);

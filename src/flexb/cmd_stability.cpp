@@ -9,6 +9,9 @@
 //   beam, parabolic profile    L = η√t frozen at frozen_L: L̇ = U√(EI/ρA)/L, L̈ = −L̇²/L (Sec. 5.5);
 //   pipe                       U = vL√(M/EI), β = M/(M+m) (Sec. 5.6). U is non-dimensional, so
 //                              the pipe's length, EI and mass per length are set to 1.
+//   spatial beam               option (a) of the spatial system (6.61) at frozen_L, the frame's ω,
+//                              ω̇ of time.start held, U of the x–y plane's EI_z; where the planes
+//                              decouple (no rotation, or about Z alone) each plane is swept apart.
 // The sweep runs from U = 0 to stability.U_max; every critical value is root-found by the
 // stability module; the static (Euler) values — where K_eq is singular — are listed beside them.
 #include "contracts/contracts.hpp"
@@ -52,6 +55,48 @@ struct StabilityOptions {
 constexpr int kStaticSamplesPerUnitU = 20;
 constexpr double kTolerance = 1e-12;  // relative, of each root-found value (≤ 1e-8 required)
 
+/// The spatial scene's study (beam.model = "spatial"): option (a) at frozen_L with the frame
+/// frozen at time.start; the planes' families when they decouple at both ends of the sweep
+/// (the coupling is that of ω and ω̇ alone, which the sweep holds).
+Study spatial_study(const scene::Scene& s, Study st) {
+  if (s.axial->profile == scene::Profile::parabolic) {
+    throw s.error("axial.profile", "\"parabolic\"",
+                  "a profile other than parabolic: flexb stability of a spatial scene sweeps "
+                  "option (a), L fixed and L_dot = U sqrt(EI_z/rho_A)/L");
+  }
+  const db::Model model(scene::model_spec(s));
+  scene::SpatialSpec spec = scene::spatial_spec(s, model);
+  const dyn::SpatialBeamSystem system(model, std::move(spec.EI_y), spec.rotation);
+  const elem::RigidBodyMotion motion =
+      spec.rotation ? stab::frozen_motion(*spec.rotation, s.time ? s.time->start : 0.0)
+                    : elem::RigidBodyMotion{};
+  const stab::Direction d = s.stability->direction == scene::Direction::extrusion
+                                ? stab::Direction::extrusion
+                                : stab::Direction::retraction;
+  const bool polynomial = s.axial->profile == scene::Profile::polynomial;
+  const double L = s.stability->frozen_L;
+  st.family = stab::spatial_fixed_length_family(system, L, d, polynomial ? s.axial->a : s.derived.L_ddot,
+                                                motion, s.beam->rho_A, s.beam->EI);
+  st.family_name = polynomial ? "spatial, fixed-length" : "spatial, fixed-length, L_ddot at t_start";
+  const stab::PlaneDofs planes = stab::plane_dofs(system);
+  bool decouple = true;
+  for (const double U : {st.sweep.U_begin, st.sweep.U_end}) {
+    dyn::SystemMatrices m;
+    st.family(U, m);
+    decouple = decouple && stab::planes_decouple(m, planes);
+  }
+  if (decouple) {
+    st.planes.emplace_back(stab::ModePlane::y, stab::restricted_family(st.family, planes.y));
+    st.planes.emplace_back(stab::ModePlane::z, stab::restricted_family(st.family, planes.z));
+  }
+  st.spatial = true;
+  st.speed_per_U = std::sqrt(s.beam->EI / s.beam->rho_A) / L;
+  st.scene_U = s.derived.U;
+  st.sweep.labelling = stab::Labelling::eigenvalue;
+  st.elements = s.beam->elements;
+  return st;
+}
+
 }  // namespace
 
 Study study_of(const scene::Scene& s, const int modes, const double step) {
@@ -59,12 +104,15 @@ Study study_of(const scene::Scene& s, const int modes, const double step) {
     throw s.error("stability", "no [stability] table",
                   "a [stability] table with U_max (the end of the sweep of U)");
   }
-  scene::require_planar_scene(s, "flexb stability");
   Study st;
   st.sweep.U_begin = 0.0;
   st.sweep.U_end = s.stability->U_max;
   st.sweep.step = step;
   st.sweep.tolerance = kTolerance;
+  if (s.is_spatial()) {
+    st.sweep.modes = modes >= 0 ? modes : 3;
+    return spatial_study(s, std::move(st));
+  }
   if (s.is_pipe()) {
     stab::PipeSpec spec;
     switch (s.pipe->supports) {
@@ -211,31 +259,84 @@ la::Index label_count(const stab::StabilityResult& r) {
   return r.loci.lambda.empty() ? 0 : r.loci.lambda.front().size();
 }
 
+/// The sweep's outcome: its result (a spatial scene's planes swept apart: their critical values
+/// merged in ascending U, no loci), the plane of each critical value ("y", "z", "coupled"; empty
+/// for a planar scene) and the eigenvalue labels of one sweep (2n; of each plane, n per plane).
+struct Outcome {
+  stab::StabilityResult r;
+  std::vector<std::string> planes;
+  la::Index eigenvalues = 0;
+};
+
+/// family, stopping at its next sample after SIGINT/SIGTERM (Interrupted, exit 1).
+stab::FrozenFamily stoppable(stab::FrozenFamily family) {
+  return [family = std::move(family)](const double U, dyn::SystemMatrices& m) {
+    throw_if_stopped("stability");
+    family(U, m);
+  };
+}
+
+/// The sweep of the study: one analyse() of its family, or one per plane (Study::planes).
+Outcome sweep_of(const Study& st) {
+  Outcome o;
+  if (st.planes.empty()) {
+    o.r = stab::analyse(stoppable(st.family), st.sweep);
+    o.eigenvalues = label_count(o.r);
+    o.planes.assign(o.r.critical.size(), st.spatial ? "coupled" : "");
+    return o;
+  }
+  o.r.status = la::Status::success;
+  std::vector<std::pair<stab::CriticalValue, std::string>> events;
+  for (const auto& [plane, family] : st.planes) {
+    stab::StabilityResult p = stab::analyse(stoppable(family), st.sweep);
+    if (p.status != la::Status::success) {
+      o.r.status = p.status;
+      o.r.message = std::string("the ") + stab::to_string(plane) + " plane: " + p.message;
+      return o;
+    }
+    o.eigenvalues = label_count(p);
+    for (stab::CriticalValue& e : p.critical) {
+      events.emplace_back(std::move(e), stab::to_string(plane));
+    }
+  }
+  std::ranges::stable_sort(events, [](const auto& a, const auto& b) { return a.first.U < b.first.U; });
+  for (auto& [e, plane] : events) {
+    o.r.critical.push_back(std::move(e));
+    o.planes.push_back(plane);
+  }
+  return o;
+}
+
 /// Which labels were searched for which events (R-STAB-17): a default that follows a few modes
 /// says so, and that no way into instability was left out.
-std::string searched(const Study& st, const stab::StabilityResult& r) {
-  const la::Index n = label_count(r);
+std::string searched(const Study& st, const Outcome& o) {
+  const la::Index n = o.eigenvalues;
   const la::Index tracked =
       st.sweep.modes == 0 ? n : std::min<la::Index>(n, 2 * la::Index{st.sweep.modes});
+  const std::string each = st.planes.empty() ? "" : " of each plane (y, z: swept apart)";
   return "divergences, Hopf crossings and imaginary-axis collisions searched among all " +
-         std::to_string(n) + " eigenvalues; real-axis coalescences among eigenvalues 1-" +
+         std::to_string(n) + " eigenvalues" + each + "; real-axis coalescences among eigenvalues 1-" +
          std::to_string(tracked) +
          (tracked < n ? " (--modes " + std::to_string(st.sweep.modes) + "; --modes 0: all)"
                       : std::string(" (all)"));
 }
 
-void print_text(const scene::Scene& s, const Study& st, const stab::StabilityResult& r,
+void print_text(const scene::Scene& s, const Study& st, const Outcome& o,
                 const std::vector<double>& statics) {
+  const stab::StabilityResult& r = o.r;
   std::cout << "Critical values of " << s.file << " (" << st.family_name << " family, "
             << st.elements << " elements, U from 0 to " << out::format_double(st.sweep.U_end)
-            << "):\n" << searched(st, r) << "\n";
+            << (st.spatial ? ", U = L L_dot sqrt(rho_A/EI_z)" : "") << "):\n" << searched(st, o)
+            << "\n";
   if (st.speed_per_U > 0.0) {
     std::cout << "speed = U x " << out::format_double(st.speed_per_U) << " m/s at L = "
               << out::format_double(s.stability->frozen_L) << " m; the scene's own U (t_start) = "
               << out::format_double(st.scene_U) << "\n";
   }
-  std::cout << "label           U           type      speed [m/s]  before -> after\n";
-  for (const stab::CriticalValue& e : r.critical) {
+  std::cout << (st.spatial ? "plane    " : "")
+            << "label           U           type      speed [m/s]  before -> after\n";
+  for (std::size_t i = 0; i < r.critical.size(); ++i) {
+    const stab::CriticalValue& e = r.critical[i];
     std::array<char, 192> line{};
     std::array<char, 32> speed{'-'};
     if (st.speed_per_U > 0.0) {
@@ -244,7 +345,8 @@ void print_text(const scene::Scene& s, const Study& st, const stab::StabilityRes
     (void)std::snprintf(line.data(), line.size(), " %14.10g  %-12s %-11s %s -> %s\n", e.U,
                         stab::to_string(e.type), speed.data(), stab::to_string(e.before),
                         stab::to_string(e.after));
-    std::cout << padded(e.name, 10) << line.data();
+    std::cout << (st.spatial ? padded(o.planes[i], 9) : std::string()) << padded(e.name, 10)
+              << line.data();
   }
   std::cout << "static (Euler) values, K_eq singular:";
   for (const double U : statics) {
@@ -254,12 +356,16 @@ void print_text(const scene::Scene& s, const Study& st, const stab::StabilityRes
 }
 
 /// The object of --json (docs/outputs.md).
-out::Json result_json(const scene::Scene& s, const Study& st, const stab::StabilityResult& r,
+out::Json result_json(const scene::Scene& s, const Study& st, const Outcome& o,
                       const std::vector<double>& statics, const double cpu) {
+  const stab::StabilityResult& r = o.r;
   out::Json j;
   j.set("scene", s.file).set("title", s.title);
   j.set("status", r.status == la::Status::success ? std::string("completed") : r.message);
   j.set("family", st.family_name).set("elements", st.elements);
+  if (st.spatial) {
+    j.set("model", "spatial").set("planes_swept_apart", !st.planes.empty());
+  }
   j.set("effects", out::Json::strings(s.effects.names()));
   out::Json sweep;
   sweep.set("U_min", st.sweep.U_begin).set("U_max", st.sweep.U_end);
@@ -270,13 +376,17 @@ out::Json result_json(const scene::Scene& s, const Study& st, const stab::Stabil
                                ? "extrusion"
                                : "retraction");
   }
-  sweep.set("modes_tracked", st.sweep.modes).set("eigenvalues", label_count(r));
-  sweep.set("searched", searched(st, r)).set("max_step", st.sweep.step);
+  sweep.set("modes_tracked", st.sweep.modes).set("eigenvalues", o.eigenvalues);
+  sweep.set("searched", searched(st, o)).set("max_step", st.sweep.step);
   sweep.set("tolerance", st.sweep.tolerance).set("samples", r.loci.U.size());
   j.set("sweep", std::move(sweep));
   out::Json critical{out::Json::Array{}};
-  for (const stab::CriticalValue& e : r.critical) {
-    critical.push(event_json(e, st));
+  for (std::size_t i = 0; i < r.critical.size(); ++i) {
+    out::Json e = event_json(r.critical[i], st);
+    if (st.spatial) {
+      e.set("plane", o.planes[i]);
+    }
+    critical.push(std::move(e));
   }
   j.set("critical", std::move(critical));
   j.set("static_critical", out::Json::numbers(statics));
@@ -288,17 +398,21 @@ int run_stability(const StabilityOptions& o) {
   const scene::Scene s = o.scene.read();
   const Study st = study_of(s, o.modes, o.step);
   const std::filesystem::path png = o.analysis.plot() ? plot_path(o) : std::filesystem::path();
+  if (!st.planes.empty() && (!o.loci.empty() || !png.empty())) {
+    throw InvalidArgument("flexb stability", o.loci.empty() ? "--plot" : "--loci",
+                          o.loci.empty() ? png.string() : o.loci,
+                          "a planar scene or a spatial one whose planes couple (the planes of "
+                          "this scene are swept apart and their loci are not written)");
+  }
   o.scene.refuse_as_output(o.loci, "--loci");
   o.scene.refuse_as_output(png.string(), "--plot");
   const double cpu0 = cpu_seconds();
   // SIGINT/SIGTERM: the sweep stops at its next sample of U (Interrupted, exit 1); nothing is
   // written before the sweep ends.
   const StopSignals signals;
-  const stab::FrozenFamily family = [&st](const double U, dyn::SystemMatrices& m) {
-    throw_if_stopped("stability");
-    st.family(U, m);
-  };
-  const stab::StabilityResult r = stab::analyse(family, st.sweep);
+  const stab::FrozenFamily family = stoppable(st.family);
+  const Outcome outcome = sweep_of(st);
+  const stab::StabilityResult& r = outcome.r;
   const int samples = std::max(1, static_cast<int>(st.sweep.U_end * kStaticSamplesPerUnitU));
   const std::vector<double> statics =
       r.status == la::Status::success
@@ -317,9 +431,9 @@ int run_stability(const StabilityOptions& o) {
   }
   const bool ok = r.status == la::Status::success;
   if (o.json) {
-    std::cout << result_json(s, st, r, statics, cpu).dump() << "\n";
+    std::cout << result_json(s, st, outcome, statics, cpu).dump() << "\n";
   } else if (ok) {
-    print_text(s, st, r, statics);
+    print_text(s, st, outcome, statics);
   }
   for (const std::filesystem::path& f : written) {
     print_written(f, o.json);
@@ -337,7 +451,9 @@ Registration register_stability(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "stability",
       "Critical values of the frozen system along a sweep of the non-dimensional velocity U "
-      "(divergence, coalescence, Hopf; Ch. 5)");
+      "(divergence, coalescence, Hopf; Ch. 5); a spatial scene: option (a) of the spatial "
+      "system with the frame's rotation at time.start held, each plane swept apart where the "
+      "planes decouple (U of EI_z)");
   auto opts = std::make_shared<StabilityOptions>();
   add_scene_argument(*cmd, opts->scene, "The scene file (TOML) with a [stability] table");
   cmd->add_flag("--json", opts->json,

@@ -70,6 +70,7 @@ std::vector<std::string> stability_columns(const int events) {
 }
 
 sweep::PointResult stability_point(const scene::Scene& s, const int events, const int modes) {
+  scene::require_planar_scene(s, "flexb sweep");  // study_of takes a spatial scene; a sweep not
   const Study st = study_of(s, modes, kStabilityStep);
   const stab::StabilityResult r = stab::analyse(st.family, st.sweep);
   sweep::PointResult p;

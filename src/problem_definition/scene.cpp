@@ -446,8 +446,8 @@ void require_planar_scene(const Scene& scene, const std::string_view command) {
   if (scene.is_spatial()) {
     throw scene.error("beam.model", "\"spatial\"",
                       "\"planar\": " + std::string(command) +
-                          " treats the planar beam only (flexb run and flexb scene-check take "
-                          "a spatial scene)");
+                          " treats the planar beam only (flexb run, modes, stability and "
+                          "scene-check take a spatial scene)");
   }
 }
 

@@ -246,4 +246,42 @@ inline std::string json_string(const std::string& json, const std::string& key) 
   return end == std::string::npos ? "(absent)" : json.substr(at + 1, end - at - 1);
 }
 
+/// The numbers of the array after the first "key": (empty when absent; null entries are NaN).
+inline std::vector<double> json_numbers(const std::string& json, const std::string& key) {
+  std::vector<double> out;
+  std::size_t at = json_value_at(json, key);
+  if (at >= json.size() || json[at] != '[') {
+    return out;
+  }
+  const std::size_t end = json.find(']', at);
+  while (at != std::string::npos && at < end) {
+    ++at;
+    while (at < end && (json[at] == ' ' || json[at] == '\n')) {
+      ++at;
+    }
+    if (at >= end) {
+      break;
+    }
+    out.push_back(json.compare(at, 4, "null") == 0 ? NAN : std::strtod(json.c_str() + at, nullptr));
+    at = json.find(',', at);
+  }
+  return out;
+}
+
+/// The strings of the array after the first "key": (empty when absent).
+inline std::vector<std::string> json_strings(const std::string& json, const std::string& key) {
+  std::vector<std::string> out;
+  const std::size_t at = json_value_at(json, key);
+  if (at >= json.size() || json[at] != '[') {
+    return out;
+  }
+  const std::size_t end = json.find(']', at);
+  for (std::size_t q = json.find('"', at); q < end; q = json.find('"', q + 1)) {
+    const std::size_t close = json.find('"', q + 1);
+    out.push_back(json.substr(q + 1, close - q - 1));
+    q = close;
+  }
+  return out;
+}
+
 }  // namespace flexb::testing

@@ -154,16 +154,63 @@ void expect_planar_history(const std::string& planar, const std::string& tag) {
     EXPECT_TRUE(near(s.rows[k][s.col("tip_y")], p.rows[k][p.col("tip_y")], 0.0, 1e-10 * scale))
         << tag << " row " << k;
     EXPECT_EQ(s.rows[k][s.col("tip_z")], 0.0) << tag << " row " << k;
+    EXPECT_TRUE(near(s.rows[k][s.col("energy")], p.rows[k][p.col("energy")], 0.0,
+                     1e-10 * largest(p, "energy")))
+        << tag << " row " << k;
   }
+}
+
+/// The planar scene with the x-z plane's rigidities (EI_y of spatial_of) as its EI.
+std::string z_plane_of(std::string planar) {
+  planar = replace_all(planar, "EI = 0.74492\n", "EI = 0.098288\n");
+  return replace_all(planar, "EI = 2.32167\n", "EI = 0.711667\n");
+}
+
+/// `flexb modes SCENE --json` of the scene text (written as name.toml in dir): its output.
+std::string modes_json(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path scene = dir / (name + ".toml");
+  std::ofstream(scene) << text;
+  const FlexbRun r = run_flexb({"modes", scene.string(), "--json"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  return r.out;
+}
+
+/// The objects of the "critical" array of a stability JSON, each from its "label" on.
+std::vector<std::string> split_events(const std::string& json) {
+  std::vector<std::string> out;
+  const std::size_t begin = json.find("\"critical\":");
+  const std::size_t end = json.find("\"static_critical\":");
+  for (std::size_t at = json.find("\"label\":", begin); at < end;) {
+    const std::size_t next = json.find("\"label\":", at + 1);
+    out.push_back(json.substr(at, std::min(next, end) - at));
+    at = next;
+  }
+  return out;
+}
+
+/// The values of key in the spatial modes' JSON whose plane is `plane`, in order.
+std::vector<double> of_plane(const std::string& json, const std::string& key,
+                             const std::string& plane) {
+  const std::vector<double> all = json_numbers(json, key);
+  const std::vector<std::string> planes = json_strings(json, "planes");
+  EXPECT_EQ(all.size(), planes.size()) << key;
+  std::vector<double> out;
+  for (std::size_t i = 0; i < std::min(all.size(), planes.size()); ++i) {
+    if (planes[i] == plane) {
+      out.push_back(all[i]);
+    }
+  }
+  return out;
 }
 
 }  // namespace
 
-// @req R-SPAT-3
+// @req R-SPAT-3 R-SPAT-6
 // A spatial scene with only in-plane motion — here the nested beam of Sec. 6.7.3 with its tip
 // mass and damping but no rotation; below a beam turning about Z alone — started with the tip
 // at z = 0, gives through `flexb run` the planar scene's history: the same t, L and tip_y, and
-// tip_z exactly 0 in every row (the y-z blocks and R_eq's z entries are exactly zero then); the
+// tip_z exactly 0 in every row (the y-z blocks and R_eq's z entries are exactly zero then), and
+// the energy column the planar energy (4.5) (the x-z plane's part is 0); the
 // planar scene's run stays planar (no tip_z column, no "model" key in its summary).
 // 50 constant steps of 1 ms (a short span: identity of the equations, not the physics). Tolerance
 // 1e-10 of the largest |tip_y|: the same arithmetic on a system twice the size (LU pivoting in
@@ -172,7 +219,7 @@ TEST(SpatialRun, InPlaneNestedSceneGivesThePlanarHistory) {
   expect_planar_history(kPlanarNested, "nested");
 }
 
-// @req R-SPAT-3
+// @req R-SPAT-3 R-SPAT-6
 // As above for a beam turning about Z alone (Yuh & Young's test case 6, Sec. 6.7.2): the
 // spatial scene's rotation.z goes through spatial_spec to the spatial system, and the result
 // is the planar rotating beam's. Same steps and tolerance.
@@ -227,15 +274,18 @@ TEST(SpatialRun, SceneCheckTakesASpatialScene) {
   }
 }
 
-// @req R-SPAT-3
+// @req R-SPAT-3 R-SPAT-4 R-SPAT-5
 // What a spatial run cannot do is refused before anything runs, exit status 2 naming
 // beam.model: the planar beam's --field and --plot with flexb run (--invariants and --animate
-// take the same check), and flexb modes and stability (accuracy and sweep call the same
-// scene::require_planar_scene, docs/scenes.md [beam]).
+// take the same check), and flexb accuracy (sweep calls the same scene::require_planar_scene,
+// docs/scenes.md [beam]). flexb modes and stability take the shipped spatial scene, whose frame
+// turns about X, Y and Z at time.start ((6.67)-(6.69)): its planes couple, the modes are labelled
+// coupled (32 DOFs: 32 modes, or pairs of real eigenvalues where the damping overdamps one) and the stability sweep is one sweep of the coupled system
+// (U up to 0.5: a few samples of the 64 eigenvalues).
 TEST(SpatialRun, PlanarOnlyAnalysesAreRefused) {
   const fs::path dir = test_dir("refused");
   const fs::path scene = dir / "s.toml";
-  std::ofstream(scene) << shipped_scene("ch6-spatial-nested.toml") << "[stability]\nU_max = 1.0\n";
+  std::ofstream(scene) << shipped_scene("ch6-spatial-nested.toml") << "[stability]\nU_max = 0.5\n";
   for (const char* option : {"--field", "--plot"}) {
     const FlexbRun r = run_flexb({"run", scene.string(), "--out", (dir / "o").string(), option});
     EXPECT_EQ(r.status, 2) << option;
@@ -243,11 +293,123 @@ TEST(SpatialRun, PlanarOnlyAnalysesAreRefused) {
     EXPECT_TRUE(contains(r.err, option)) << r.err;
   }
   EXPECT_FALSE(fs::exists(dir / "o" / "history.csv"));
-  for (const char* command : {"modes", "stability"}) {
-    const FlexbRun r = run_flexb({command, scene.string()});
-    EXPECT_EQ(r.status, 2) << command;
-    EXPECT_TRUE(contains(r.err, "s.toml:")) << r.err;
-    EXPECT_TRUE(contains(r.err, "beam.model = \"spatial\"")) << command << ": " << r.err;
+  const FlexbRun accuracy = run_flexb({"accuracy", scene.string(), "--out", (dir / "a").string()});
+  EXPECT_EQ(accuracy.status, 2);
+  EXPECT_TRUE(contains(accuracy.err, "s.toml:")) << accuracy.err;
+  EXPECT_TRUE(contains(accuracy.err, "beam.model = \"spatial\"")) << accuracy.err;
+  const FlexbRun modes = run_flexb({"modes", scene.string(), "--json"});
+  EXPECT_EQ(modes.status, 0) << modes.err;
+  EXPECT_EQ(json_string(modes.out, "model"), "spatial");
+  EXPECT_EQ(json_number(modes.out, "dofs"), 32.0);
+  EXPECT_TRUE(contains(modes.out, "\"decoupled\": false")) << modes.out;
+  const std::vector<std::string> planes = json_strings(modes.out, "planes");
+  EXPECT_EQ(planes.size() + json_numbers(modes.out, "real_eigenvalues").size() / 2, 32U);
+  EXPECT_TRUE(std::ranges::all_of(planes, [](const std::string& p) { return p == "coupled"; }));
+  const FlexbRun stability = run_flexb({"stability", scene.string(), "--json"});
+  EXPECT_EQ(stability.status, 0) << stability.err;
+  EXPECT_TRUE(contains(stability.out, "\"planes_swept_apart\": false")) << stability.out;
+}
+
+// @req R-SPAT-4
+// `flexb modes` of a spatial scene without rotation (the nested beam of Sec. 6.7.3 with its tip
+// mass and Yuh & Young's damping in each plane, 4 + 4 elements) gives the modes of the two planar
+// scenes: those labelled y are the planar scene's (EI_z), those labelled z the planar scene's
+// with EI_y, with their damping ratios. The lowest 6 of each plane are compared (above them the
+// Rayleigh damping may overdamp a mode, which the spatial command lists as two real
+// eigenvalues). Tolerance 1e-9 relative: the first-order eigen-solve against the planar
+// symmetric one (the driver test's bound, tests/stability_analysis); the JSON carries
+// round-trip digits.
+TEST(SpatialRun, ModesWithoutRotationAreThoseOfBothPlanes) {
+  const fs::path dir = test_dir("modes");
+  const std::string y = modes_json(dir, "y", kPlanarNested);
+  const std::string z = modes_json(dir, "z", z_plane_of(kPlanarNested));
+  const std::string s = modes_json(dir, "s", spatial_of(kPlanarNested));
+  EXPECT_TRUE(contains(s, "\"decoupled\": true")) << s;
+  for (const auto& [planar, plane] : {std::pair{y, "y"}, std::pair{z, "z"}}) {
+    for (const char* key : {"frequencies_rad_s", "damping_ratios"}) {
+      const std::vector<double> expected = json_numbers(planar, key);
+      const std::vector<double> actual = of_plane(s, key, plane);
+      ASSERT_GE(expected.size(), 6U) << key;
+      ASSERT_GE(actual.size(), 6U) << plane << " " << key << " in\n" << s;
+      for (std::size_t i = 0; i < 6; ++i) {
+        EXPECT_TRUE(near(actual[i], expected[i], 1e-9)) << plane << " " << key << " " << i + 1;
+      }
+    }
+  }
+}
+
+// @req R-SPAT-6
+// The energy of a spatial run with motion out of the plane only — the nested scene started from
+// tip_z = 0.01 m, tip_y = 0, no rotation — is the planar energy (4.5) of the x-z plane: the
+// planar scene with EI_y, row by row, and tip_z is its tip_y (the in-plane case is
+// expect_planar_history's). 50 constant steps of 1 ms; tolerance as there (1e-10 of the largest
+// value: the same arithmetic on a system twice the size).
+TEST(SpatialRun, OutOfPlaneEnergyIsThePlanarEnergyOfThatPlane) {
+  const fs::path dir = test_dir("energy-z");
+  const Csv p = run_history(dir, "planar-z", z_plane_of(kPlanarNested));
+  std::string spatial = spatial_of(kPlanarNested);
+  spatial = replace_all(spatial, "tip_deflection_z = 0.0\ntip_deflection = 0.01\n",
+                        "tip_deflection_z = 0.01\ntip_deflection = 0.0\n");
+  const Csv s = run_history(dir, "spatial-z", spatial);
+  ASSERT_EQ(s.rows.size(), p.rows.size());
+  ASSERT_EQ(s.rows.size(), 51U);
+  const double scale = largest(p, "energy");
+  ASSERT_GT(scale, 0.0);
+  for (std::size_t k = 0; k < p.rows.size(); ++k) {
+    EXPECT_TRUE(near(s.rows[k][s.col("energy")], p.rows[k][p.col("energy")], 0.0, 1e-10 * scale))
+        << "row " << k;
+    EXPECT_TRUE(near(s.rows[k][s.col("tip_z")], p.rows[k][p.col("tip_y")], 0.0,
+                     1e-10 * largest(p, "tip_y")))
+        << "row " << k;
+    EXPECT_EQ(s.rows[k][s.col("tip_y")], 0.0) << "row " << k;
+  }
+  const std::string summary = slurp(dir / "spatial-z" / "summary.json");
+  EXPECT_TRUE(near(json_number(summary, "energy_start"), p.rows.front()[p.col("energy")], 0.0,
+                   1e-10 * scale));
+}
+
+// @req R-SPAT-5
+// `flexb stability` of a spatial beam without rotation (the turning beam's 4 elements extruding
+// at L = 0.4 m, without the rotation, EI_z
+// = 0.098288, EI_y = 0.03 N m^2) sweeps each plane apart: its critical values up to U = 3 are
+// the planar scene's with EI_y (swept to 3 sqrt(EI_z/EI_y)) at U sqrt(EI_y/EI_z), labelled z,
+// with the planar labels and types (the planar scene with EI_z has none below 3). Measured: the
+// z plane's U1,2 and U1 at 1.9497 and 2.2224. Tolerance 1e-9 relative: both root-found to
+// 1e-12 (flexb stability's tolerance) on matrices equal to round-off; the JSON's round-trip
+// digits.
+TEST(SpatialRun, StabilityWithoutRotationSweepsEachPlane) {
+  const fs::path dir = test_dir("stability");
+  // The turning beam's scene without its rotation (its [initial] and [time] unused here).
+  const std::string planar =
+      replace_all(kPlanarTurning, "[rotation]\nz = { profile = \"constant\", omega = 2.6 }\n", "") +
+      "[stability]\nU_max = 3.0\n";
+  const double ratio = std::sqrt(0.03 / 0.098288);
+  const auto stability = [&](const std::string& name, const std::string& text) {
+    const fs::path scene = dir / (name + ".toml");
+    std::ofstream(scene) << text;
+    const FlexbRun r = run_flexb({"stability", scene.string(), "--json"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.out;
+  };
+  const std::string y = stability("y", planar);
+  const std::string z = stability(
+      "z", replace_all(replace_all(planar, "EI = 0.098288\n", "EI = 0.03\n"), "U_max = 3.0\n",
+                       "U_max = " + std::to_string(3.0 / ratio) + "\n"));
+  const std::string s = stability(
+      "s", replace_all(replace_all(planar, "EI = 0.098288\n", "EI_z = 0.098288\nEI_y = 0.03\n"),
+                       "[beam]\n", "[beam]\nmodel = \"spatial\"\n"));
+  EXPECT_TRUE(contains(y, "\"critical\": []")) << y;
+  EXPECT_TRUE(contains(s, "\"planes_swept_apart\": true")) << s;
+  const std::vector<std::string> parts = split_events(s);
+  const std::vector<std::string> expected = split_events(z);
+  ASSERT_EQ(parts.size(), 2U) << s;
+  ASSERT_EQ(parts.size(), expected.size()) << z;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    EXPECT_EQ(json_string(parts[i], "plane"), "z");
+    EXPECT_EQ(json_string(parts[i], "label"), json_string(expected[i], "label"));
+    EXPECT_EQ(json_string(parts[i], "type"), json_string(expected[i], "type"));
+    EXPECT_TRUE(near(json_number(parts[i], "U"), json_number(expected[i], "U") * ratio, 1e-9))
+        << json_string(parts[i], "label");
   }
 }
 

@@ -117,9 +117,9 @@ TEST(SpatialScene, SectionGivesBothRigidities) {
 // beam's EI_z and EI_y (the message names both), a missing EI_y, EI_z or EI_y in a planar scene,
 // the envelope's EI in a spatial scene, tip_deflection_z and rotation.x in a planar scene, an
 // unknown model, and what the spatial model does not form: [[load]], a field, a simply-supported
-// envelope, the similarity shape. The commands that treat the planar beam only (flexb modes,
-// stability, accuracy, sweep) refuse a spatial scene through require_planar_scene, naming
-// beam.model; a planar scene passes it.
+// envelope, the similarity shape. The commands that treat the planar beam only (flexb accuracy,
+// sweep) refuse a spatial scene through require_planar_scene, naming beam.model; a planar scene
+// passes it.
 TEST(SpatialScene, MalformedSpatialScenesNameTheKey) {
   const std::string spatial = text_of("ch6-spatial-nested.toml");
   const std::string planar = text_of("ch5-nested-stiff.toml");

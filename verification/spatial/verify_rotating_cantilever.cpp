@@ -17,7 +17,12 @@
 // centrifugal softening ρAΩ² y adds −Ω² to every eigenvalue).
 #include "element_matrices/spatial_element.hpp"
 
+#include "coordinate_transformation/coordinate_transformation.hpp"
+#include "data_base/data_base.hpp"
+#include "dynamic_equations/spatial_system.hpp"
 #include "flexb_test_support.hpp"
+#include "kinematic_parameters/kinematic_parameters.hpp"
+#include "stability_analysis/frozen_modes.hpp"
 #include "linear_algebra/linear_algebra.hpp"
 #include "linear_solvers/linear_solvers.hpp"
 
@@ -171,6 +176,52 @@ TEST(RotatingCantilever, FrequenciesMatchPublishedRotatingBeamValues) {
   const std::vector<Index> z = plane_dofs(12, 1);
   EXPECT_EQ(flexb::la::max_abs(sub(a.K, y, z)), 0.0);
   EXPECT_EQ(flexb::la::max_abs(sub(a.M, y, z)), 0.0);
+}
+
+// @req R-SPAT-4
+// The same cantilever through the spatial system and `flexb modes`' frozen modes
+// (dyn::SpatialBeamSystem of a 12-element model with unit ρA, EI_z = EI_y, L = 1 m, its frame
+// spinning at a constant Ω about Z, stab::frozen_modes of the first-order problem): the planes
+// stay apart, and the y (in-plane) and z (out-of-plane) frequencies are those of the check
+// above (this file's own assembly, verified there against the published values) for
+// Ω = 0 … 10, to 1e-9 relative (the first-order eigen-solve against the symmetric one, a
+// spectrum of ω_24/ω_1 ≈ 1e3 at Ω = 0: ε·1e6), and the first three out-of-plane within 2e-4 of
+// the published values (the 12-element mesh error, which the check above bounds by Richardson:
+// measured 1.24e-4 relative for mode 3 at Ω = 0, falling to 1.0e-4 at Ω = 10; modes 1, 2 below).
+TEST(RotatingCantilever, FrozenModesOfTheSpatialSystemAreTheCheckedFrequencies) {
+  flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(12, 1.0, 1.0);
+  spec.profile = flexb::kin::polynomial(1.0, 0.0, 0.0);
+  spec.effects = flexb::db::implied_effects(spec);
+  for (std::size_t s = 0; s < kReference.size(); ++s) {
+    const auto spin = static_cast<double>(s);
+    const flexb::frames::AngleProfile still = flexb::frames::constant_rate(0.0, 0.0);
+    const flexb::frames::AngleProfiles angles{still, still,
+                                              flexb::frames::constant_rate(0.0, spin)};
+    const flexb::dyn::SpatialBeamSystem system(flexb::db::Model(spec), {1.0}, angles);
+    flexb::dyn::SystemMatrices m;
+    ASSERT_TRUE(system.assemble(flexb::db::AxialState{1.0, 0.0, 0.0},
+                                flexb::stab::frozen_motion(angles, 0.0), m)
+                    .formed());
+    const flexb::stab::FrozenModes f = flexb::stab::frozen_modes(m, flexb::stab::plane_dofs(system));
+    ASSERT_EQ(f.status, flexb::la::Status::success);
+    EXPECT_TRUE(f.decoupled);
+    std::array<std::vector<double>, 2> w;
+    for (const flexb::stab::FrozenMode& mode : f.modes) {
+      w[mode.plane == flexb::stab::ModePlane::y ? 0 : 1].push_back(mode.omega);
+    }
+    for (const int plane : {0, 1}) {
+      const Vector expected = plane_eigenvalues(12, spin, plane);
+      ASSERT_EQ(static_cast<Index>(w[static_cast<std::size_t>(plane)].size()), expected.size());
+      for (Index k = 0; k < expected.size(); ++k) {
+        EXPECT_TRUE(flexb::testing::near(w[static_cast<std::size_t>(plane)][static_cast<std::size_t>(k)],
+                                         std::sqrt(expected(k)), 1e-9))
+            << "Omega " << spin << " plane " << plane << " mode " << k + 1;
+      }
+    }
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_TRUE(flexb::testing::near(w[1][k], kReference[s][k], 2e-4)) << "Omega " << spin;
+    }
+  }
 }
 
 // @req R-SPATEL-9
