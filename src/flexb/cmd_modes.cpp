@@ -734,14 +734,14 @@ void add_options(CLI::App& cmd, ModesOptions& o) {
   o.length_option = length;
   cmd.add_option("--csv", o.csv,
                  "Write the --sweep-length table as CSV: t_s, L_m, then omega_k_rad_s, f_k_hz "
-                 "(and xi_k with damping) for each mode k")
+                 "(and xi_k with damping) for each mode k; a spatial scene adds plane_k after f_k_hz")
       ->check(non_empty_path())
       ->needs(sweep);
   cmd.add_option("--shapes", o.shapes,
                  "Write the modes' shapes at the nodes as CSV: mode, omega_rad_s, beam (\"beam\", "
                  "with an [envelope] also \"envelope\"), node, X_m (from the root), y and "
                  "slope_per_m, each mode scaled to a largest |y| of 1 (that node +1); --json "
-                 "carries them as \"shapes\". Not with --sweep-length")
+                 "carries them as \"shapes\". Not with --sweep-length, nor for a spatial scene")
       ->check(non_empty_path())
       ->excludes(sweep);
   cmd.add_option("--modes", o.modes,
