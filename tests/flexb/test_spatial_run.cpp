@@ -373,7 +373,8 @@ TEST(SpatialRun, OutOfPlaneEnergyIsThePlanarEnergyOfThatPlane) {
 // at L = 0.4 m, without the rotation, EI_z
 // = 0.098288, EI_y = 0.03 N m^2) sweeps each plane apart: its critical values up to U = 3 are
 // the planar scene's with EI_y (swept to 3 sqrt(EI_z/EI_y)) at U sqrt(EI_y/EI_z), labelled z,
-// with the planar labels and types (the planar scene with EI_z has none below 3). Measured: the
+// with the planar labels and types (the planar scene with EI_z has none below 3); --loci and a
+// parabolic profile are refused. Measured: the
 // z plane's U1,2 and U1 at 1.9497 and 2.2224. Tolerance 1e-9 relative: both root-found to
 // 1e-12 (flexb stability's tolerance) on matrices equal to round-off; the JSON's round-trip
 // digits.
@@ -400,6 +401,21 @@ TEST(SpatialRun, StabilityWithoutRotationSweepsEachPlane) {
                        "[beam]\n", "[beam]\nmodel = \"spatial\"\n"));
   EXPECT_TRUE(contains(y, "\"critical\": []")) << y;
   EXPECT_TRUE(contains(s, "\"planes_swept_apart\": true")) << s;
+  // What this sweep does not write or cannot sweep is refused (exit status 2, naming it): the
+  // loci of planes swept apart, and a parabolic profile (option (a) only).
+  const FlexbRun loci = run_flexb({"stability", (dir / "s.toml").string(), "--loci",
+                                   (dir / "loci.csv").string()});
+  EXPECT_EQ(loci.status, 2);
+  EXPECT_TRUE(contains(loci.err, "--loci")) << loci.err;
+  EXPECT_FALSE(fs::exists(dir / "loci.csv"));
+  std::string parabolic_text = replace_all(slurp(dir / "s.toml"),
+                                           "profile = \"polynomial\"\nL0 = 0.4\nv = 0.035\n",
+                                           "profile = \"parabolic\"\neta = 0.5\n");
+  parabolic_text = replace_all(parabolic_text, "[time]\nend = 0.05\n", "[time]\nstart = 0.5\nend = 0.6\n");
+  std::ofstream(dir / "p.toml") << parabolic_text;
+  const FlexbRun parabolic = run_flexb({"stability", (dir / "p.toml").string()});
+  EXPECT_EQ(parabolic.status, 2);
+  EXPECT_TRUE(contains(parabolic.err, "p.toml:9: axial.profile = \"parabolic\"")) << parabolic.err;
   const std::vector<std::string> parts = split_events(s);
   const std::vector<std::string> expected = split_events(z);
   ASSERT_EQ(parts.size(), 2U) << s;
