@@ -45,7 +45,7 @@ add_library(flexb-commit-header INTERFACE)
 target_include_directories(flexb-commit-header INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(flexb-commit-header flexb-commit-header-update)
 
-add_executable(flexb main.cpp command.cpp run_estimate.cpp hard_rows.cpp ${flexb_commands} ${CMAKE_CURRENT_BINARY_DIR}/registry.cpp)
+add_executable(flexb main.cpp command.cpp run_estimate.cpp hard_rows.cpp stability_richardson.cpp ${flexb_commands} ${CMAKE_CURRENT_BINARY_DIR}/registry.cpp)
 # registry.cpp declares every register_<name>; in a unity batch after the cmd_*.cpp that define
 # them those declarations are redundant (clang-tidy readability-redundant-declaration), so the
 # generated file is compiled on its own.

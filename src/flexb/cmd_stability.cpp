@@ -1,4 +1,5 @@
-// flexb stability SCENE [--json] [--loci FILE] [--plot[=FILE]] [--modes N] [--step dU]:
+// flexb stability SCENE [--json] [--loci FILE] [--plot[=FILE]] [--modes N] [--step dU]
+// [--richardson] [--richardson-csv FILE]:
 // critical values of the frozen system along a sweep of the non-dimensional velocity U
 // (thesis Ch. 5; SRS Sec. 3.4).
 //
@@ -16,6 +17,7 @@
 #include "dynamic_equations/beam_system.hpp"
 #include "flexb/analyses.hpp"
 #include "flexb/command.hpp"
+#include "flexb/stability_richardson.hpp"
 #include "linear_algebra/linear_algebra.hpp"
 #include "output/output.hpp"
 #include "problem_definition/model.hpp"
@@ -44,6 +46,8 @@ struct StabilityOptions {
   std::string loci;
   int modes = -1;       // −1: the default (3 for beams, as Figs. 5.1–5.3; 2 for pipes)
   double step = 0.25;   // largest sweep step |ΔU|; halved where matching is ambiguous
+  bool richardson = false;     // also sweep 2n and 4n elements and extrapolate (R-STAB-21)
+  std::string richardson_csv;  // the extrapolated values as CSV (implies richardson)
   AnalysisOptions analysis;
 };
 
@@ -290,6 +294,7 @@ int run_stability(const StabilityOptions& o) {
   const std::filesystem::path png = o.analysis.plot() ? plot_path(o) : std::filesystem::path();
   o.scene.refuse_as_output(o.loci, "--loci");
   o.scene.refuse_as_output(png.string(), "--plot");
+  o.scene.refuse_as_output(o.richardson_csv, "--richardson-csv");
   const double cpu0 = cpu_seconds();
   // SIGINT/SIGTERM: the sweep stops at its next sample of U (Interrupted, exit 1); nothing is
   // written before the sweep ends.
@@ -304,6 +309,11 @@ int run_stability(const StabilityOptions& o) {
       r.status == la::Status::success
           ? stab::static_critical_values(family, 0.0, st.sweep.U_end, samples, kTolerance)
           : std::vector<double>{};
+  std::string failed;
+  const bool richardson = (o.richardson || !o.richardson_csv.empty()) &&
+                          r.status == la::Status::success;
+  const Extrapolation x =
+      richardson ? extrapolate(s, o.modes, o.step, r, failed) : Extrapolation{};
   throw_if_stopped("stability");
   const double cpu = cpu_seconds() - cpu0;
 
@@ -315,17 +325,29 @@ int run_stability(const StabilityOptions& o) {
   if (!png.empty() && draw_loci(s, st, r, png)) {
     written.push_back(png);
   }
-  const bool ok = r.status == la::Status::success;
+  if (!o.richardson_csv.empty() && failed.empty()) {
+    write_extrapolation(x, o.richardson_csv);
+    written.emplace_back(o.richardson_csv);
+  }
+  const bool ok = r.status == la::Status::success && failed.empty();
   if (o.json) {
-    std::cout << result_json(s, st, r, statics, cpu).dump() << "\n";
+    out::Json j = result_json(s, st, r, statics, cpu);
+    if (richardson && failed.empty()) {
+      j.set("richardson", extrapolation_json(x));
+    }
+    std::cout << j.dump() << "\n";
   } else if (ok) {
     print_text(s, st, r, statics);
+    if (richardson) {
+      print_extrapolation(x);
+    }
   }
   for (const std::filesystem::path& f : written) {
     print_written(f, o.json);
   }
   if (!ok) {
-    std::cerr << "flexb stability: the sweep stopped: " << r.message << "\n";
+    std::cerr << "flexb stability: the sweep stopped: " << (failed.empty() ? r.message : failed)
+              << "\n";
     return kAnalysisSaysNo;
   }
   return kSuccess;
@@ -355,6 +377,17 @@ Registration register_stability(CLI::App& app) {
   cmd->add_option("--step", opts->step,
                   "Largest sweep step in U (halved where eigenvalue matching is ambiguous)")
       ->check(CLI::Range(1e-6, 10.0));
+  cmd->add_flag("--richardson", opts->richardson,
+                "Also sweep the scene with 2 and 4 times its elements, match each critical value "
+                "by type and label and extrapolate it (Richardson, order 2 for a beam: the "
+                "order the critical values are verified to converge at; 4 for a pipe); prints "
+                "U on the three meshes, the observed order, the extrapolated value and its error "
+                "bar |R(2n,4n) - R(n,2n)| (JSON: \"richardson\"); a value found on some meshes "
+                "only is listed with the meshes that found it");
+  cmd->add_option("--richardson-csv", opts->richardson_csv,
+                  "Write the extrapolated values of --richardson as CSV (implies --richardson): "
+                  "label, label_base, type, found_on, U_n, U_2n, U_4n, observed_order, "
+                  "extrapolated, error");
   opts->analysis.add_to(
       *cmd, "Draw the eigenvalue loci with each critical value marked: beside --loci (its name "
             "with .png), else loci.png; --plot=FILE: into FILE");

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -356,4 +357,59 @@ TEST(FlexbStability, PhysicalSpeedUniqueNamesAnyProfile) {
     }
   }
   EXPECT_TRUE(contains(r.out, "\"label\": \"U1,2\u2032\"")) << r.out;
+}
+
+// @req R-STAB-21 R-STAB-16
+// --richardson on the 2-element beam of Table 5.1 swept to U = 4.5 (sweeps of 2, 4, 8 elements,
+// a second under the sanitizers): the JSON's "richardson" names the meshes, the order 2 and the
+// error bar's formula; U1's entry holds U on the three meshes, and its extrapolated value is
+// U_8 + (U_8 − U_4)/3 and its error |R(4,8) − R(2,4)| (to the 17 digits the JSON writes, 1e-12
+// relative); the CSV carries the same numbers, and the text table has the section.
+TEST(FlexbStability, RichardsonExtrapolatesWithAnErrorBar) {
+  const fs::path dir = flexb::testing::fresh_dir("FlexbStability", "richardson");
+  const fs::path scene = dir / "n2.toml";
+  {
+    std::ofstream(scene) << flexb::testing::set_key(
+        flexb::testing::shipped_scene("ch5-table5.1-n2.toml"), "U_max", "4.5");
+  }
+  const fs::path csv = dir / "richardson.csv";
+  const auto r = run_flexb({"stability", scene.string(), "--json", "--richardson-csv",
+                            csv.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::size_t x = r.out.find(R"("richardson")");
+  ASSERT_NE(x, std::string::npos) << r.out;
+  const std::string rich = r.out.substr(x);
+  EXPECT_TRUE(contains(rich, R"("order": 2)")) << rich;
+  EXPECT_TRUE(contains(rich, R"("error_bar": "|R(4,8) - R(2,4)|")")) << rich;
+  const std::size_t u1 = rich.find(R"("label": "U1")");
+  ASSERT_NE(u1, std::string::npos) << rich;
+  const std::string entry = rich.substr(u1);
+  EXPECT_EQ(flexb::testing::json_string(entry, "found_on"), "all");
+  const std::size_t at = flexb::testing::json_value_at(entry, "U");
+  std::array<double, 3> U{};
+  char* end = nullptr;
+  const char* p = entry.c_str() + at + 1;  // after '['
+  for (double& u : U) {
+    u = std::strtod(p, &end);
+    p = end + 1;  // past the comma
+  }
+  const double R48 = U[2] + (U[2] - U[1]) / 3.0;
+  const double R24 = U[1] + (U[1] - U[0]) / 3.0;
+  EXPECT_NEAR(flexb::testing::json_number(entry, "extrapolated"), R48, 1e-12 * R48);
+  EXPECT_NEAR(flexb::testing::json_number(entry, "error"), std::abs(R48 - R24), 1e-9);
+  EXPECT_NEAR(U[0], 4.0799, 1e-4);  // the 2-element U1 of Table 5.1 (4.08), to its 4 digits
+  const flexb::testing::Csv c = flexb::testing::read_csv(csv);
+  ASSERT_FALSE(c.rows.empty());
+  bool found = false;
+  for (const auto& row : c.rows) {
+    if (std::abs(row[c.col("U_4n")] - U[2]) <= 1e-12 * U[2]) {
+      found = true;
+      EXPECT_NEAR(row[c.col("extrapolated")], R48, 1e-12 * R48);
+    }
+  }
+  EXPECT_TRUE(found) << "U1 not in " << csv;
+  const auto t = run_flexb({"stability", scene.string(), "--richardson"});
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_TRUE(contains(t.out, "Richardson extrapolation over 2, 4, 8 elements (order 2")) << t.out;
+  EXPECT_TRUE(contains(t.out, "\nU1        divergence ")) << t.out;
 }
