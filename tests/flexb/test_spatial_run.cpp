@@ -373,8 +373,8 @@ TEST(SpatialRun, OutOfPlaneEnergyIsThePlanarEnergyOfThatPlane) {
 // at L = 0.4 m, without the rotation, EI_z
 // = 0.098288, EI_y = 0.03 N m^2) sweeps each plane apart: its critical values up to U = 3 are
 // the planar scene's with EI_y (swept to 3 sqrt(EI_z/EI_y)) at U sqrt(EI_y/EI_z), labelled z,
-// with the planar labels and types (the planar scene with EI_z has none below 3); --loci and a
-// parabolic profile are refused. Measured: the
+// with the planar labels and types (the planar scene with EI_z has none below 3); --loci,
+// --richardson and a parabolic profile are refused. Measured: the
 // z plane's U1,2 and U1 at 1.9497 and 2.2224. Tolerance 1e-9 relative: both root-found to
 // 1e-12 (flexb stability's tolerance) on matrices equal to round-off; the JSON's round-trip
 // digits.
@@ -408,6 +408,10 @@ TEST(SpatialRun, StabilityWithoutRotationSweepsEachPlane) {
   EXPECT_EQ(loci.status, 2);
   EXPECT_TRUE(contains(loci.err, "--loci")) << loci.err;
   EXPECT_FALSE(fs::exists(dir / "loci.csv"));
+  // --richardson extrapolates over meshes where the order is verified: planar scenes only.
+  const FlexbRun rich = run_flexb({"stability", (dir / "s.toml").string(), "--richardson"});
+  EXPECT_EQ(rich.status, 2);
+  EXPECT_TRUE(contains(rich.err, "--richardson")) << rich.err;
   std::string parabolic_text = replace_all(slurp(dir / "s.toml"),
                                            "profile = \"polynomial\"\nL0 = 0.4\nv = 0.035\n",
                                            "profile = \"parabolic\"\neta = 0.5\n");
