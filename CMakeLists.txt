@@ -16,6 +16,8 @@ set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 option(FLEXB_BUILD_TESTS "Build the unit, module and verification tests" ON)
 option(FLEXB_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(FLEXB_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(FLEXB_WITH_SUNDIALS
+       "Build the peer solvers of flexb accuracy --peers (SUNDIALS 6 CVODE and IDA) when found" ON)
 set(FLEXB_TEST_CXX_FLAGS "" CACHE STRING
     "Compiler options for the test programs' own sources only (after CMAKE_CXX_FLAGS)")
 
@@ -24,6 +26,19 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Optional: SUNDIALS 6 (Debian libsundials-dev, tools/setup) for the peer solvers of
+# src/peer_solvers. Absent (or FLEXB_WITH_SUNDIALS=OFF): flexb is built without them and
+# `flexb accuracy --peers` says so (exit 2). SUNDIALS 7 changed the calls used (SUNContext,
+# the error handler), so only a 6.x is taken.
+set(FLEXB_HAVE_SUNDIALS OFF)
+if(FLEXB_WITH_SUNDIALS)
+  find_package(SUNDIALS 6 CONFIG QUIET)
+  if(SUNDIALS_FOUND AND SUNDIALS_VERSION VERSION_LESS 7 AND TARGET SUNDIALS::cvode_shared
+     AND TARGET SUNDIALS::ida_shared AND TARGET SUNDIALS::sunlinsoldense_shared)
+    set(FLEXB_HAVE_SUNDIALS ON)
+  endif()
+endif()
+message(STATUS "flexb: peer solvers (SUNDIALS CVODE, IDA): ${FLEXB_HAVE_SUNDIALS}")
 
 include(cmake/flexb.cmake)
 

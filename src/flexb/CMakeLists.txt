@@ -1,7 +1,7 @@
 # The flexb command (main program). Every src/flexb/cmd_<name>.cpp is a subcommand: it defines
 # flexb::cli::register_<name>(CLI::App&) and is found here; see README.md in this folder.
 # The modules the main program uses (module-guide/MG.md): add yours to this list.
-set(flexb_main_uses problem_definition output verification_catalogue stability_analysis
+set(flexb_main_uses problem_definition output verification_catalogue stability_analysis peer_solvers
                     dynamic_equations data_base
                     linear_algebra contracts
                     work_precision time_integration invariants parameter_sweep)

@@ -1,18 +1,21 @@
 // flexb accuracy SCENE --out DIR: the work–precision study (SRS GS1 "Show what accuracy costs
 // in time"; SRS Sec. 3.4). Writes DIR/work-precision.csv, DIR/work-precision.json (the references,
 // the mesh order, the equal-accuracy step ratio) and the plot DIR/work-precision.png (unless
-// --no-plot; --plot=FILE puts it elsewhere).
+// --no-plot; --plot=FILE puts it elsewhere). With --peers the study also runs SUNDIALS CVODE
+// (BDF) and IDA on the same systems (src/peer_solvers) and prints flexb's CPU against theirs.
 #include "contracts/contracts.hpp"
 #include "data_base/data_base.hpp"
 #include "dynamic_equations/static_shape.hpp"
 #include "flexb/command.hpp"
 #include "linear_algebra/linear_algebra.hpp"
 #include "output/output.hpp"
+#include "peer_solvers/peer_solvers.hpp"
 #include "problem_definition/model.hpp"
 #include "problem_definition/scene.hpp"
 #include "stability_analysis/families.hpp"
 #include "work_precision/work_precision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -34,6 +37,7 @@ struct AccuracyOptions {
   int reference_steps = 4096;
   double min_cpu = 0.02;
   bool no_plot = false;
+  bool peers = false;
   AnalysisOptions analysis;
 };
 
@@ -88,6 +92,13 @@ wp::StudySpec study_spec(const scene::Scene& s, const AccuracyOptions& o) {
       spec.methods.push_back(*m);
     }
   }
+  if (o.peers) {
+    for (const wp::Method m : wp::peer_methods()) {
+      if (std::find(spec.methods.begin(), spec.methods.end(), m) == spec.methods.end()) {
+        spec.methods.push_back(m);
+      }
+    }
+  }
   spec.rho_infinity = o.rho_infinity;
   spec.initial_dt = s.time->dt;
   spec.jerk_critical = s.time->jerk_critical;
@@ -96,6 +107,45 @@ wp::StudySpec study_spec(const scene::Scene& s, const AccuracyOptions& o) {
   spec.min_cpu_seconds = o.min_cpu;
   wp::check_spec(spec);
   return spec;
+}
+
+/// The peers against flexb at equal time error on n elements (wp::peer_ratios), per peer.
+out::Json peers_json(const wp::StudyResult& r, const int elements) {
+  out::Json j;
+  j.set("library", peer::description()).set("elements", elements);
+  for (const wp::Method p : wp::peer_methods()) {
+    out::Json rows = out::Json::Array{};
+    for (const wp::PeerRatio& q : wp::peer_ratios(r, elements, p)) {
+      out::Json x;
+      x.set("time_error_m", q.time_error).set("flexb_method", std::string(to_string(q.flexb.method)));
+      x.set("flexb_cpu_s", q.flexb.cpu_seconds).set("peer_cpu_s", q.peer_cpu_seconds);
+      x.set("flexb_over_peer", q.ratio);
+      rows.push(std::move(x));
+    }
+    j.set(std::string(to_string(p)), std::move(rows));
+  }
+  return j;
+}
+
+/// The ratios flexb-best / peer CPU at each time error (a decade) both reach, on n elements.
+void print_peers(const wp::StudyResult& r, const int elements) {
+  std::cout << "peers (" << peer::description() << ") on " << elements
+            << " elements: the cheapest flexb method's CPU / the peer's, at equal time error\n";
+  for (const wp::Method p : wp::peer_methods()) {
+    const std::vector<wp::PeerRatio> ratios = wp::peer_ratios(r, elements, p);
+    if (ratios.empty()) {
+      std::cout << "  " << to_string(p) << ": no time error reached by both\n";
+    }
+    for (const wp::PeerRatio& q : ratios) {
+      std::cout << "  " << to_string(p) << " at " << out::format_double(q.time_error)
+                << " m: " << to_string(q.flexb.method) << " "
+                << out::format_double(std::round(q.flexb.cpu_seconds * 1e6) / 1e3) << " ms, "
+                << to_string(p) << " "
+                << out::format_double(std::round(q.peer_cpu_seconds * 1e6) / 1e3)
+                << " ms: ratio " << out::format_double(std::round(q.ratio * 1000.0) / 1000.0)
+                << "\n";
+    }
+  }
 }
 
 out::Json summary_json(const scene::Scene& s, const wp::StudySpec& spec,
@@ -126,6 +176,10 @@ out::Json summary_json(const scene::Scene& s, const wp::StudySpec& spec,
   for (const wp::Row& row : r.rows) {
     failed += row.status == integ::Status::completed ? 0 : 1;
   }
+  if (std::find(spec.methods.begin(), spec.methods.end(), wp::Method::cvode_bdf) !=
+      spec.methods.end()) {
+    j.set("peers", peers_json(r, ratio_elements));
+  }
   j.set("runs", static_cast<std::int64_t>(r.rows.size()));
   j.set("runs_not_completed", static_cast<std::int64_t>(failed));
   return j;
@@ -137,6 +191,10 @@ int run_accuracy(const AccuracyOptions& o) {
   const std::filesystem::path png = o.analysis.plot_target(dir, "work-precision.png");
   if (!o.no_plot) {
     o.scene.refuse_as_output(png.string(), "--plot");
+  }
+  if (o.peers && !peer::available()) {
+    std::cerr << "flexb accuracy: --peers: " << peer::description() << "\n";
+    return kBadInput;
   }
   const wp::StudySpec spec = study_spec(s, o);
   out::Progress progress(o.analysis.progress(), std::cerr);
@@ -186,6 +244,9 @@ int run_accuracy(const AccuracyOptions& o) {
     std::cout << "at the time error of newmark-jerk (J_cr = " << out::format_double(spec.jerk_critical)
               << ", " << ratio_elements << " elements) newmark-error needs "
               << out::format_double(std::round(ratio * 1000.0) / 1000.0) << " x its steps\n";
+  }
+  if (o.peers) {
+    print_peers(r, ratio_elements);
   }
   print_written(dir / "work-precision.csv");
   print_written(dir / "work-precision.json");
@@ -240,6 +301,10 @@ Registration register_accuracy(CLI::App& app) {
                   "Repeat each run until it has taken this much CPU time, s (default 0.02)")
       ->check(CLI::Range(0.0, 60.0));
   cmd->add_flag("--no-plot", opts->no_plot, "Do not draw work-precision.png");
+  cmd->add_flag("--peers", opts->peers,
+                "Also run the peer solvers SUNDIALS CVODE (BDF) and IDA on the same systems "
+                "(methods cvode-bdf, ida) and print the cheapest flexb method's CPU over theirs "
+                "at each time error reached (needs a build with libsundials-dev; exit 2 without)");
   opts->analysis.add_to(
       *cmd, "The plot (drawn unless --no-plot) into FILE, relative to --out unless absolute "
             "(default work-precision.png)");

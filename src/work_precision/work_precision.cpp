@@ -6,6 +6,7 @@
 #include "data_base/nested.hpp"
 #include "dynamic_equations/beam_system.hpp"
 #include "output/output.hpp"
+#include "peer_solvers/peer_solvers.hpp"
 
 #include <algorithm>
 #include <array>
@@ -24,6 +25,7 @@ constexpr std::array<Method, 7> kMethods{Method::newmark_constant, Method::newma
                                          Method::newmark_error,    Method::galpha_constant,
                                          Method::galpha_error,     Method::radau_constant,
                                          Method::radau_error};
+constexpr std::array<Method, 2> kPeers{Method::cvode_bdf, Method::ida};
 
 bool is_constant(const Method m) {
   return m == Method::newmark_constant || m == Method::galpha_constant ||
@@ -39,7 +41,9 @@ integ::Method integrator_of(const Method m) {
     case Method::radau_error: return integ::Method::radau_iia;
     case Method::newmark_constant:
     case Method::newmark_jerk:
-    case Method::newmark_error: return integ::Method::newmark;
+    case Method::newmark_error:
+    case Method::cvode_bdf:
+    case Method::ida: return integ::Method::newmark;  // a peer: not used (peer_options)
   }
   return integ::Method::newmark;
 }
@@ -133,20 +137,30 @@ std::string_view to_string(const Method method) {
     case Method::galpha_error: return "galpha-error";
     case Method::radau_constant: return "radau-constant";
     case Method::radau_error: return "radau-error";
+    case Method::cvode_bdf: return "cvode-bdf";
+    case Method::ida: return "ida";
   }
   return "?";
 }
 
 std::optional<Method> method_from_string(const std::string_view name) {
-  for (const Method m : kMethods) {
-    if (to_string(m) == name) {
-      return m;
+  for (const auto& list : {std::span<const Method>(kMethods), std::span<const Method>(kPeers)}) {
+    for (const Method m : list) {
+      if (to_string(m) == name) {
+        return m;
+      }
     }
   }
   return std::nullopt;
 }
 
 std::span<const Method> all_methods() { return kMethods; }
+
+std::span<const Method> peer_methods() { return kPeers; }
+
+bool is_peer(const Method method) {
+  return method == Method::cvode_bdf || method == Method::ida;
+}
 
 std::string_view tolerance_kind(const Method method) {
   if (is_constant(method)) {
@@ -168,6 +182,13 @@ void check_spec(const StudySpec& spec) {
             "ascending element counts >= 1");
   }
   require(!spec.methods.empty(), where, "methods.size()", 0.0, "at least one method");
+  for (std::size_t i = 0; i < spec.methods.size(); ++i) {
+    if (is_peer(spec.methods[i]) && !peer::available()) {
+      throw InvalidArgument(where, "methods[" + std::to_string(i) + "]",
+                            std::string(to_string(spec.methods[i])),
+                            "a method of this build: " + peer::description());
+    }
+  }
   require(spec.rho_infinity >= 0.0 && spec.rho_infinity <= 1.0, where, "rho_infinity",
           spec.rho_infinity, "a value in [0, 1]");
   require(std::isfinite(spec.initial_dt) && spec.initial_dt > 0.0, where, "initial_dt",
@@ -233,10 +254,30 @@ integ::Options run_options(const StudySpec& spec, const Method method, const dou
     case Method::newmark_error:
     case Method::galpha_error:
     case Method::radau_error:
+    case Method::cvode_bdf:
+    case Method::ida:
       o.control = integ::StepControl::error;
       o.tolerance = tolerance;
       break;
   }
+  return o;
+}
+
+peer::Options peer_options(const StudySpec& spec, const Method method, const double tolerance,
+                           const double scale, const double time_scale_s) {
+  require(is_peer(method), "wp::peer_options", "method", static_cast<double>(method),
+          "a peer method (cvode-bdf, ida)");
+  require(std::isfinite(scale) && scale > 0.0, "wp::peer_options", "scale", scale,
+          "the largest initial DOF ||Y(t_start)|| > 0");
+  require(std::isfinite(time_scale_s) && time_scale_s > 0.0, "wp::peer_options", "time_scale",
+          time_scale_s, "a time scale T > 0 s");
+  peer::Options o;
+  o.solver = method == Method::cvode_bdf ? peer::Solver::cvode_bdf : peer::Solver::ida;
+  o.t_start = spec.t_start;
+  o.t_end = spec.t_end;
+  o.relative_tolerance = tolerance;
+  o.absolute_tolerance_y = tolerance * scale;
+  o.absolute_tolerance_v = tolerance * scale * 2.0 * std::numbers::pi / time_scale_s;
   return o;
 }
 
@@ -418,8 +459,83 @@ void converged_reference(const StudySpec& spec, StudyResult& result) {
 
 /// 3. One study run's row: method m at tolerance tol on mesh e, its errors against the mesh's
 ///    time reference and against R_∞.
+/// A peer's run of the study, repeated (as run_sampled) until its CPU time sums to
+/// min_cpu_seconds; the tip at the grid from the peer's own interpolant.
+struct PeerSampled {
+  peer::Summary summary;
+  std::vector<double> tip;
+  double cpu_seconds = 0.0;
+  int repeats = 0;
+};
+
+PeerSampled run_peer(const dyn::BeamSystem& system, const la::Vector& y0,
+                     const std::vector<double>& grid, const peer::Options& options,
+                     const double min_cpu_seconds) {
+  const la::Index tip = tip_index(system.model());
+  const la::Vector v0 = la::zeros(system.n_dofs());
+  PeerSampled out;
+  constexpr int kMaxRepeats = 1000;
+  do {
+    std::vector<double> samples(grid.size(), NAN);
+    std::size_t k = 0;
+    out.summary = peer::integrate(system, y0, v0, options, grid,
+                                  [&](double /*t*/, const la::Vector& y, const la::Vector& /*v*/) {
+                                    samples[k++] = y(tip);
+                                  });
+    out.cpu_seconds += out.summary.cpu_seconds;
+    ++out.repeats;
+    if (out.repeats == 1) {
+      out.tip = std::move(samples);
+    }
+  } while (out.summary.status == peer::Status::completed && out.cpu_seconds < min_cpu_seconds &&
+           out.repeats < kMaxRepeats);
+  out.cpu_seconds /= out.repeats;
+  return out;
+}
+
+integ::Status study_status(const peer::Status s) {
+  switch (s) {
+    case peer::Status::completed: return integ::Status::completed;
+    case peer::Status::budget_exceeded: return integ::Status::budget_exceeded;
+    case peer::Status::solver_failure:
+    case peer::Status::system_failure:
+    case peer::Status::unavailable: return integ::Status::system_failure;
+  }
+  return integ::Status::system_failure;
+}
+
+/// A peer's row: as study_row's, from the peer's run.
+Row peer_row(const StudySpec& spec, const Meshes& meshes, const StudyResult& result,
+             const Method m, const std::size_t e, const double tol) {
+  const double scale = la::max_abs(meshes.initial[e]);
+  const PeerSampled s =
+      run_peer(meshes.systems[e], meshes.initial[e], result.grid,
+               peer_options(spec, m, tol, scale, result.time_scale), spec.min_cpu_seconds);
+  Row row;
+  row.method = m;
+  row.elements = spec.elements[e];
+  row.tolerance = tol;
+  row.steps = s.summary.steps;
+  row.rejected = s.summary.rejected;
+  row.cpu_seconds = s.cpu_seconds;
+  row.repeats = s.repeats;
+  row.peer_status = s.summary.status;
+  row.status = study_status(s.summary.status);
+  row.dt_min = s.summary.dt_min;
+  row.dt_max = s.summary.dt_max;
+  row.estimated_error = NAN;
+  row.mesh_error = result.references[e].mesh_error;
+  const bool done = row.status == integ::Status::completed;
+  row.time_error = done ? max_difference(s.tip, result.references[e].tip) : NAN;
+  row.error = done ? max_difference(s.tip, result.reference_tip) : NAN;
+  return row;
+}
+
 Row study_row(const StudySpec& spec, const Meshes& meshes, const StudyResult& result,
               const Method m, const std::size_t e, const double tol) {
+  if (is_peer(m)) {
+    return peer_row(spec, meshes, result, m, e, tol);
+  }
   const Sampled s = run_sampled(meshes.systems[e], meshes.initial[e], result.grid,
                                 run_options(spec, m, tol), spec.min_cpu_seconds);
   Row row;
@@ -512,17 +628,14 @@ double equal_accuracy_step_ratio(const StudyResult& result, const int elements,
   return NAN;
 }
 
-double constant_step_cpu_at(const StudyResult& result, const int elements,
-                            const double time_error) {
-  double best = NAN;
+CpuAt least_cpu_at(const StudyResult& result, const int elements, const double time_error,
+                   const std::span<const Method> methods) {
+  CpuAt best;
   if (!(time_error > 0.0)) {
     return best;
   }
   const double target = std::log(time_error);
-  for (const Method m : kMethods) {
-    if (!is_constant(m)) {
-      continue;
-    }
+  for (const Method m : methods) {
     const Row* previous = nullptr;
     for (const Row& r : result.rows) {
       if (r.method != m || r.elements != elements || r.status != integ::Status::completed ||
@@ -536,13 +649,37 @@ double constant_step_cpu_at(const StudyResult& result, const int elements,
           const double w = (target - e0) / (e1 - e0);
           const double cpu = std::exp((1.0 - w) * std::log(previous->cpu_seconds) +
                                       w * std::log(r.cpu_seconds));
-          best = std::isnan(best) ? cpu : std::min(best, cpu);
+          if (std::isnan(best.cpu_seconds) || cpu < best.cpu_seconds) {
+            best = CpuAt{cpu, m};
+          }
         }
       }
       previous = &r;
     }
   }
   return best;
+}
+
+double constant_step_cpu_at(const StudyResult& result, const int elements,
+                            const double time_error) {
+  constexpr std::array<Method, 3> kConstant{Method::newmark_constant, Method::galpha_constant,
+                                            Method::radau_constant};
+  return least_cpu_at(result, elements, time_error, kConstant).cpu_seconds;
+}
+
+std::vector<PeerRatio> peer_ratios(const StudyResult& result, const int elements,
+                                   const Method peer) {
+  std::vector<PeerRatio> out;
+  const std::array<Method, 1> peers{peer};
+  for (int d = 3; d <= 12; ++d) {
+    const double e = std::pow(10.0, -d);
+    const CpuAt p = least_cpu_at(result, elements, e, peers);
+    const CpuAt f = least_cpu_at(result, elements, e, kMethods);
+    if (std::isfinite(p.cpu_seconds) && std::isfinite(f.cpu_seconds)) {
+      out.push_back(PeerRatio{e, f, p.cpu_seconds, f.cpu_seconds / p.cpu_seconds});
+    }
+  }
+  return out;
 }
 
 double cpu_versus_constant(const StudyResult& result, const Row& row) {
@@ -572,7 +709,8 @@ void write_csv(const StudyResult& result, std::ostream& out) {
     csv.row({to_string(r.method), r.elements, r.tolerance, static_cast<std::int64_t>(r.steps),
              r.cpu_seconds, r.error, r.time_error, r.mesh_error, reference, result.mesh_order,
              tolerance_kind(r.method), static_cast<std::int64_t>(r.rejected), r.repeats,
-             r.dt_min, r.dt_max, r.estimated_error, uncertainty, integ::to_string(r.status),
+             r.dt_min, r.dt_max, r.estimated_error, uncertainty,
+             is_peer(r.method) ? peer::to_string(r.peer_status) : integ::to_string(r.status),
              cpu_versus_constant(result, r)});
   }
 }

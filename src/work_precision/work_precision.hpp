@@ -13,12 +13,17 @@
 //   time_error  = max_k |y_run(t_k) − R_n(t_k)|     (R_n: the time-converged reference, n elements)
 //   mesh_error  = max_k |R_n(t_k) − R_∞(t_k)|       (R_∞: extrapolated in the element count)
 //   error       = max_k |y_run(t_k) − R_∞(t_k)|     (total; ≤ time_error + mesh_error)
+// Beside flexb's integrators a study can run the peer solvers (peer_solvers: SUNDIALS CVODE and
+// IDA) on the same beam systems, the same initial states and the same output grid, their CPU
+// time measured the same way (processor time of the run, no output written).
 #pragma once
 
 #include "data_base/data_base.hpp"
 #include "linear_algebra/linear_algebra.hpp"
+#include "peer_solvers/peer_solvers.hpp"
 #include "time_integration/time_integration.hpp"
 
+#include <cmath>
 #include <functional>
 #include <iosfwd>
 #include <optional>
@@ -38,13 +43,20 @@ enum class Method {
   galpha_error,      ///< "galpha-error": generalised-α with the error control; relative tolerance
   radau_constant,    ///< "radau-constant": Radau IIA (order 5), constant Δt; tolerance = Δt (s)
   radau_error,       ///< "radau-error": Radau IIA with its error estimate; relative tolerance
+  cvode_bdf,         ///< "cvode-bdf": the peer SUNDIALS CVODE (BDF); relative tolerance
+  ida,               ///< "ida": the peer SUNDIALS IDA (BDF); relative tolerance
 };
 
 [[nodiscard]] std::string_view to_string(Method method);
 /// The method of a stable name; empty when the name is unknown.
 [[nodiscard]] std::optional<Method> method_from_string(std::string_view name);
-/// Every method, in the order above.
+/// flexb's own methods (newmark-constant … radau-error), in the order above: the default study.
 [[nodiscard]] std::span<const Method> all_methods();
+/// The peer solvers' methods (cvode-bdf, ida): run only when asked for (flexb accuracy --peers)
+/// and only when peer::available().
+[[nodiscard]] std::span<const Method> peer_methods();
+/// Whether a method is a peer solver's.
+[[nodiscard]] bool is_peer(Method method);
 /// What the tolerance of a method is: "dt" (s), "J_cr" (m) or "relative".
 [[nodiscard]] std::string_view tolerance_kind(Method method);
 
@@ -61,6 +73,7 @@ struct StudySpec {
   double t_start = 0.0;
   double t_end = 1.0;                ///< > t_start
   std::vector<int> elements{2, 4, 8, 16};  ///< ascending, ≥ 1 each, at least one
+  /// flexb's methods and, when peer::available(), peer methods (each at most once)
   std::vector<Method> methods{all_methods().begin(), all_methods().end()};
   double rho_infinity = 0.8;         ///< ρ∞ of the generalised-α methods, [0, 1]
   double initial_dt = 1e-6;          ///< first step of the adaptive controls, > 0
@@ -96,8 +109,12 @@ struct Row {
   double mesh_error = 0.0;     ///< max |R_n − R_∞|, m (the mesh's part, same for every row of n)
   double dt_min = 0.0;         ///< s
   double dt_max = 0.0;         ///< s
-  double estimated_error = 0.0;  ///< the integrator's own accumulated estimate (relative)
+  double estimated_error = 0.0;  ///< the integrator's own accumulated estimate (relative; NaN
+                                 ///< for a peer, whose estimate is not reported)
+  /// completed, or why not. A peer's status maps completed → completed, budget-exceeded →
+  /// budget_exceeded, any other → system_failure; its own is peer_status.
   integ::Status status = integ::Status::completed;
+  peer::Status peer_status = peer::Status::completed;  ///< a peer row's own status
 };
 
 /// The time-converged reference of one mesh.
@@ -147,13 +164,22 @@ void check_spec(const StudySpec& spec);
 [[nodiscard]] db::ModelSpec with_elements(const db::ModelSpec& spec, int n);
 
 /// The tolerances of a method in a study (descending accuracy cost: coarse first).
-/// constant: Δt = T / (16·2^k); jerk: J_cr·10^(2−k); error: 10^(−3−k),
+/// constant: Δt = T / (16·2^k); jerk: J_cr·10^(2−k); error control and peers: 10^(−3−k),
 /// k = k0 … k0 + tolerances − 1 (k0 = tolerance_offset).
 [[nodiscard]] std::vector<double> tolerances(const StudySpec& spec, Method method,
                                              double time_scale);
 
-/// The integrator options of one run of the study.
+/// The integrator options of one run of the study (a peer method gets error-control options,
+/// which the study does not use: see peer_options).
 [[nodiscard]] integ::Options run_options(const StudySpec& spec, Method method, double tolerance);
+
+/// The options of a peer run: the solver of the method, rtol = tolerance, the absolute
+/// tolerances atol_Y = tol·S (S = ‖Y(t_start)‖∞, the scale of flexb's error rule at the start)
+/// and atol_Ẏ = tol·S·2π/T (T the study's time scale), so that the peer's error test
+/// (|e_i| ≤ rtol |x_i| + atol_i) matches flexb's ‖e‖∞ ≤ tol·S. Pre: a peer method, S > 0,
+/// T > 0 (InvalidArgument).
+[[nodiscard]] peer::Options peer_options(const StudySpec& spec, Method method, double tolerance,
+                                         double scale, double time_scale);
 
 /// Runs the study. Pre: check_spec. A failing study run is a row with its status (error NaN);
 /// a failing reference run ends the study with reference_failed.
@@ -203,6 +229,30 @@ private:
 /// none brackets it (the error is outside every constant step's range).
 [[nodiscard]] double constant_step_cpu_at(const StudyResult& result, int elements,
                                           double time_error);
+
+/// The least CPU time (s) any of `methods` needs for a given time error (m) on n elements, and
+/// which method: along each method's completed runs (tolerance order) with time_error > 0 and
+/// cpu_seconds > 0, cpu_seconds interpolated log–log in time_error between the first two
+/// consecutive runs that bracket it. cpu NaN when none brackets it.
+struct CpuAt {
+  double cpu_seconds = NAN;
+  Method method = Method::newmark_constant;
+};
+[[nodiscard]] CpuAt least_cpu_at(const StudyResult& result, int elements, double time_error,
+                                 std::span<const Method> methods);
+
+/// flexb against a peer at equal accuracy: at each time error 10^−d m (d = 3 … 12) that the
+/// peer's runs on n elements bracket, the least CPU of flexb's methods (all_methods, among
+/// the study's rows) over the peer's CPU (both interpolated by least_cpu_at). Only the
+/// accuracies where both are bracketed.
+struct PeerRatio {
+  double time_error = 0.0;     ///< m
+  CpuAt flexb;                 ///< the cheapest of flexb's methods there
+  double peer_cpu_seconds = 0.0;
+  double ratio = 0.0;          ///< flexb.cpu_seconds / peer_cpu_seconds
+};
+[[nodiscard]] std::vector<PeerRatio> peer_ratios(const StudyResult& result, int elements,
+                                                 Method peer);
 
 /// A run's CPU time against the cheapest constant step of equal time error: row.cpu_seconds /
 /// constant_step_cpu_at(result, row.elements, row.time_error). NaN for a constant-step row, a

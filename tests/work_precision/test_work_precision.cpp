@@ -466,3 +466,67 @@ TEST(WorkPrecision, ProgressCountsTheRunsAsTheResultDoes) {
   EXPECT_EQ(what[2].rfind("newmark-constant, 2 elements, tolerance ", 0), 0U) << what[2];
   EXPECT_EQ(calls.back().index + 1, calls.back().total);
 }
+
+// @req R-ACC-5
+// The peers in the study (test case 1 undamped from its first mode, 2 elements, 0.03 s;
+// Radau IIA's error rule, CVODE and IDA at tolerances 1e-4 … 1e-8; a fine time reference,
+// 8192 steps per time scale, uncertainty 1.0e-9 m): the same systems, initial states and
+// output grid as flexb's runs, so every peer row is measured against the same references.
+// Each run completes; CVODE's and IDA's time errors fall with the tolerance wherever they
+// exceed 10× the reference's uncertainty (the resolvable range, as for flexb's methods;
+// measured CVODE 1.0e-6 … 5.2e-10 m, IDA 1.1e-6 … 2.9e-10 m); at the finest tolerance each
+// of the three agrees with the time reference R_n to within the reference's own tolerance
+// (its uncertainty plus the run's error at 1e-8: 1e-8 × 0.024 m × 10, a BDF run's global error
+// being a small multiple of its tolerance; measured 5.2e-10, 2.9e-10, Radau 5.3e-10 m): flexb
+// and the peers agree on the reference. The CSV names the peers; the equal-accuracy ratio of
+// flexb over CVODE exists at some time error.
+TEST(WorkPrecision, PeersRunOnTheSameSystems) {
+  if (!flexb::peer::available()) {
+    GTEST_SKIP() << flexb::peer::description();
+  }
+  wp::StudySpec spec = tc1(0.03, {2});
+  spec.methods = {wp::Method::radau_error, wp::Method::cvode_bdf, wp::Method::ida};
+  spec.tolerance_offset = 1;  // 1e-4 … 1e-8
+  spec.reference_steps_per_period = 8192;
+  const wp::StudyResult r = wp::run_study(spec);
+  ASSERT_FALSE(r.reference_failed) << r.message;
+  ASSERT_EQ(r.rows.size(), 15U);
+  const double uncertainty = r.references[0].uncertainty;
+  const double bound = uncertainty + 1e-8 * 0.024 * 10.0;
+  for (const wp::Method m : {wp::Method::radau_error, wp::Method::cvode_bdf, wp::Method::ida}) {
+    const std::vector<const wp::Row*> rows = rows_of(r, m, 2);
+    ASSERT_EQ(rows.size(), 5U);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      ASSERT_EQ(rows[i]->status, flexb::integ::Status::completed) << wp::to_string(m);
+      if (i > 0 && rows[i - 1]->time_error > 10.0 * uncertainty && wp::is_peer(m)) {
+        EXPECT_LT(rows[i]->time_error, rows[i - 1]->time_error)
+            << wp::to_string(m) << " tolerance " << rows[i]->tolerance;
+      }
+    }
+    EXPECT_LT(rows.back()->time_error, bound) << wp::to_string(m);
+  }
+  std::ostringstream csv;
+  wp::write_csv(r, csv);
+  EXPECT_NE(csv.str().find("\ncvode-bdf,2,"), std::string::npos);
+  EXPECT_NE(csv.str().find("\nida,2,"), std::string::npos);
+  EXPECT_FALSE(wp::peer_ratios(r, 2, wp::Method::cvode_bdf).empty());
+  EXPECT_TRUE(wp::is_peer(wp::Method::ida));
+  EXPECT_EQ(wp::method_from_string("cvode-bdf"), wp::Method::cvode_bdf);
+  EXPECT_EQ(wp::peer_methods().size(), 2U);
+}
+
+// @req R-ACC-5
+// A study that asks for a peer in a build without SUNDIALS is refused, naming the package.
+TEST(WorkPrecision, PeersRefusedWithoutTheLibrary) {
+  if (flexb::peer::available()) {
+    GTEST_SKIP() << "built with " << flexb::peer::description();
+  }
+  wp::StudySpec spec = tc1(0.05, {2});
+  spec.methods = {wp::Method::cvode_bdf};
+  try {
+    wp::check_spec(spec);
+    ADD_FAILURE() << "accepted";
+  } catch (const flexb::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("libsundials-dev"), std::string::npos) << e.what();
+  }
+}
