@@ -161,8 +161,8 @@ def loci(header, rows, fig, opts):
 
 
 def work_precision(header, rows, fig):
-    """One panel per element count (2 x 2 for four), one curve per method; the tolerance
-    sequence runs along each curve. Rows without a positive finite error or CPU time (a run
+    """One panel per element count (2 x 2 for four), one curve per method (the peer solvers
+    dashed); the tolerance sequence runs along each curve. Rows without a positive finite error or CPU time (a run
     that did not complete) are left out."""
     im, ie = header.index("method"), header.index("elements")
     ic, ir = header.index("cpu_seconds"), header.index("error")
@@ -187,7 +187,7 @@ def work_precision(header, rows, fig):
     counts = sorted(panels)
     methods = sorted({m for p in panels.values() for m in p})
     colours = {m: f"C{i}" for i, m in enumerate(methods)}
-    markers = {m: "osD^v<>"[i % 7] for i, m in enumerate(methods)}
+    markers = {m: "osD^v<>ph"[i % 9] for i, m in enumerate(methods)}
     cols = 1 if len(counts) == 1 else 2
     nrows = (len(counts) + cols - 1) // cols
     first = None
@@ -197,8 +197,11 @@ def work_precision(header, rows, fig):
         for m in methods:
             pts = panels[n].get(m)
             if pts:
+                # The peer solvers (flexb accuracy --peers: SUNDIALS CVODE, IDA) dashed.
+                peer = m in ("cvode-bdf", "ida")
                 ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker=markers[m],
-                          color=colours[m], markersize=4, label=m)
+                          color=colours[m], markersize=4, linestyle="--" if peer else "-",
+                          label=m + " (SUNDIALS)" if peer else m)
         if n in floors and floors[n] > 0 and math.isfinite(floors[n]):
             ax.axhline(floors[n], color="grey", linestyle="--", linewidth=1,
                        label="mesh error" if k == 0 else None)

@@ -185,6 +185,26 @@ out::Json summary_json(const scene::Scene& s, const wp::StudySpec& spec,
   return j;
 }
 
+/// The study's summary on standard output: the runs, the mesh reference, the equal-accuracy
+/// step ratio of the error rule against the jerk rule (NFR-INT-2).
+void print_summary(const scene::Scene& s, const wp::StudySpec& spec, const wp::StudyResult& r,
+                   const std::filesystem::path& dir, const double ratio,
+                   const int ratio_elements) {
+  std::cout << "work-precision study of " << s.file << ": " << r.rows.size() << " runs in "
+            << (dir / "work-precision.csv").string() << "\n";
+  std::cout << "mesh reference: "
+            << (r.extrapolated ? "Richardson in the element count, p = " +
+                                     out::format_double(r.mesh_order) +
+                                     (r.mesh_order_estimated ? " (observed)" : " (given)")
+                               : std::string("the finest mesh (no extrapolation)"))
+            << "\n";
+  if (std::isfinite(ratio)) {
+    std::cout << "at the time error of newmark-jerk (J_cr = " << out::format_double(spec.jerk_critical)
+              << ", " << ratio_elements << " elements) newmark-error needs "
+              << out::format_double(std::round(ratio * 1000.0) / 1000.0) << " x its steps\n";
+  }
+}
+
 int run_accuracy(const AccuracyOptions& o) {
   const scene::Scene s = o.scene.read();
   const std::filesystem::path dir(o.out);
@@ -232,19 +252,7 @@ int run_accuracy(const AccuracyOptions& o) {
   for (const wp::Row& row : r.rows) {
     failed += row.status == integ::Status::completed ? 0 : 1;
   }
-  std::cout << "work-precision study of " << s.file << ": " << r.rows.size() << " runs in "
-            << (dir / "work-precision.csv").string() << "\n";
-  std::cout << "mesh reference: "
-            << (r.extrapolated ? "Richardson in the element count, p = " +
-                                     out::format_double(r.mesh_order) +
-                                     (r.mesh_order_estimated ? " (observed)" : " (given)")
-                               : std::string("the finest mesh (no extrapolation)"))
-            << "\n";
-  if (std::isfinite(ratio)) {
-    std::cout << "at the time error of newmark-jerk (J_cr = " << out::format_double(spec.jerk_critical)
-              << ", " << ratio_elements << " elements) newmark-error needs "
-              << out::format_double(std::round(ratio * 1000.0) / 1000.0) << " x its steps\n";
-  }
+  print_summary(s, spec, r, dir, ratio, ratio_elements);
   if (o.peers) {
     print_peers(r, ratio_elements);
   }

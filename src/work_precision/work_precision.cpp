@@ -92,26 +92,39 @@ struct Sampled {
   int repeats = 0;
 };
 
+/// Repeats once(tip) — one run: it sets out.summary, fills the tip on the grid and returns
+/// whether the run completed — until the CPU time sums to min_cpu_seconds (at most 1000 times);
+/// out.tip is the first run's, out.cpu_seconds the mean.
+template <class Result, class Once>
+void repeat_for_cpu(Result& out, const double min_cpu_seconds, Once&& once) {
+  constexpr int kMaxRepeats = 1000;
+  bool completed = true;
+  do {
+    std::vector<double> tip;
+    completed = once(tip);
+    out.cpu_seconds += out.summary.cpu_seconds;
+    ++out.repeats;
+    if (out.repeats == 1) {
+      out.tip = std::move(tip);
+    }
+  } while (completed && out.cpu_seconds < min_cpu_seconds && out.repeats < kMaxRepeats);
+  out.cpu_seconds /= out.repeats;
+}
+
 Sampled run_sampled(const dyn::BeamSystem& system, const la::Vector& y0,
                     const std::vector<double>& grid, const integ::Options& options,
                     const double min_cpu_seconds) {
   const la::Index tip = tip_index(system.model());
   const la::Vector v0 = la::zeros(system.n_dofs());
   Sampled out;
-  constexpr int kMaxRepeats = 1000;
-  do {
+  repeat_for_cpu(out, min_cpu_seconds, [&](std::vector<double>& samples) {
     HermiteSampler sampler(grid);
     out.summary = integ::integrate(system, y0, v0, options, [&](const integ::Sample& s) {
       sampler.add(s.state.t, s.state.y(tip), s.state.v(tip));
     });
-    out.cpu_seconds += out.summary.cpu_seconds;
-    ++out.repeats;
-    if (out.repeats == 1) {
-      out.tip = sampler.samples();
-    }
-  } while (out.summary.status == integ::Status::completed && out.cpu_seconds < min_cpu_seconds &&
-           out.repeats < kMaxRepeats);
-  out.cpu_seconds /= out.repeats;
+    samples = sampler.samples();
+    return out.summary.status == integ::Status::completed;
+  });
   return out;
 }
 
@@ -457,8 +470,6 @@ void converged_reference(const StudySpec& spec, StudyResult& result) {
   }
 }
 
-/// 3. One study run's row: method m at tolerance tol on mesh e, its errors against the mesh's
-///    time reference and against R_∞.
 /// A peer's run of the study, repeated (as run_sampled) until its CPU time sums to
 /// min_cpu_seconds; the tip at the grid from the peer's own interpolant.
 struct PeerSampled {
@@ -474,22 +485,15 @@ PeerSampled run_peer(const dyn::BeamSystem& system, const la::Vector& y0,
   const la::Index tip = tip_index(system.model());
   const la::Vector v0 = la::zeros(system.n_dofs());
   PeerSampled out;
-  constexpr int kMaxRepeats = 1000;
-  do {
-    std::vector<double> samples(grid.size(), NAN);
+  repeat_for_cpu(out, min_cpu_seconds, [&](std::vector<double>& samples) {
+    samples.assign(grid.size(), NAN);
     std::size_t k = 0;
     out.summary = peer::integrate(system, y0, v0, options, grid,
                                   [&](double /*t*/, const la::Vector& y, const la::Vector& /*v*/) {
                                     samples[k++] = y(tip);
                                   });
-    out.cpu_seconds += out.summary.cpu_seconds;
-    ++out.repeats;
-    if (out.repeats == 1) {
-      out.tip = std::move(samples);
-    }
-  } while (out.summary.status == peer::Status::completed && out.cpu_seconds < min_cpu_seconds &&
-           out.repeats < kMaxRepeats);
-  out.cpu_seconds /= out.repeats;
+    return out.summary.status == peer::Status::completed;
+  });
   return out;
 }
 
@@ -504,13 +508,11 @@ integ::Status study_status(const peer::Status s) {
   return integ::Status::system_failure;
 }
 
-/// A peer's row: as study_row's, from the peer's run.
-Row peer_row(const StudySpec& spec, const Meshes& meshes, const StudyResult& result,
-             const Method m, const std::size_t e, const double tol) {
-  const double scale = la::max_abs(meshes.initial[e]);
-  const PeerSampled s =
-      run_peer(meshes.systems[e], meshes.initial[e], result.grid,
-               peer_options(spec, m, tol, scale, result.time_scale), spec.min_cpu_seconds);
+/// The row of a run s (Sampled or PeerSampled) of method m at tol on mesh e with the given
+/// status: its counts, CPU time and its errors against the mesh's time reference and R_∞.
+template <class Run>
+Row row_of(const StudySpec& spec, const StudyResult& result, const Method m, const std::size_t e,
+           const double tol, const Run& s, const integ::Status status) {
   Row row;
   row.method = m;
   row.elements = spec.elements[e];
@@ -519,45 +521,34 @@ Row peer_row(const StudySpec& spec, const Meshes& meshes, const StudyResult& res
   row.rejected = s.summary.rejected;
   row.cpu_seconds = s.cpu_seconds;
   row.repeats = s.repeats;
-  row.peer_status = s.summary.status;
-  row.status = study_status(s.summary.status);
+  row.status = status;
   row.dt_min = s.summary.dt_min;
   row.dt_max = s.summary.dt_max;
-  row.estimated_error = NAN;
   row.mesh_error = result.references[e].mesh_error;
-  const bool done = row.status == integ::Status::completed;
+  const bool done = status == integ::Status::completed;
   row.time_error = done ? max_difference(s.tip, result.references[e].tip) : NAN;
   row.error = done ? max_difference(s.tip, result.reference_tip) : NAN;
   return row;
 }
 
+/// 3. One study run's row: method m at tolerance tol on mesh e, its errors against the mesh's
+///    time reference and against R_∞ (a peer's run through peer::integrate, peer_options).
 Row study_row(const StudySpec& spec, const Meshes& meshes, const StudyResult& result,
               const Method m, const std::size_t e, const double tol) {
   if (is_peer(m)) {
-    return peer_row(spec, meshes, result, m, e, tol);
+    const double scale = la::max_abs(meshes.initial[e]);
+    const PeerSampled s =
+        run_peer(meshes.systems[e], meshes.initial[e], result.grid,
+                 peer_options(spec, m, tol, scale, result.time_scale), spec.min_cpu_seconds);
+    Row row = row_of(spec, result, m, e, tol, s, study_status(s.summary.status));
+    row.peer_status = s.summary.status;
+    row.estimated_error = NAN;
+    return row;
   }
   const Sampled s = run_sampled(meshes.systems[e], meshes.initial[e], result.grid,
                                 run_options(spec, m, tol), spec.min_cpu_seconds);
-  Row row;
-  row.method = m;
-  row.elements = spec.elements[e];
-  row.tolerance = tol;
-  row.steps = s.summary.steps;
-  row.rejected = s.summary.rejected;
-  row.cpu_seconds = s.cpu_seconds;
-  row.repeats = s.repeats;
-  row.status = s.summary.status;
-  row.dt_min = s.summary.dt_min;
-  row.dt_max = s.summary.dt_max;
+  Row row = row_of(spec, result, m, e, tol, s, s.summary.status);
   row.estimated_error = s.summary.error_estimate;
-  row.mesh_error = result.references[e].mesh_error;
-  if (row.status == integ::Status::completed) {
-    row.time_error = max_difference(s.tip, result.references[e].tip);
-    row.error = max_difference(s.tip, result.reference_tip);
-  } else {
-    row.time_error = NAN;
-    row.error = NAN;
-  }
   return row;
 }
 

@@ -30,7 +30,8 @@ add_dependencies(test_run flexb)
 
 # flexb accuracy (the work-precision study) through the real binary.
 flexb_test(NAME test_accuracy SOURCES test_accuracy.cpp USES contracts)
-target_compile_definitions(test_accuracy PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>")
+target_compile_definitions(test_accuracy PRIVATE FLEXB_EXE="$<TARGET_FILE:flexb>"
+                           FLEXB_PEERS_BUILT=$<IF:$<BOOL:${FLEXB_HAVE_SUNDIALS}>,1,0>)
 add_dependencies(test_accuracy flexb)
 
 # flexb sweep through the real binary, threads and MPI (mpirun from tests/parameter_sweep).

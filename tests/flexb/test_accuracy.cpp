@@ -189,3 +189,32 @@ TEST(FlexbAccuracy, SimilarityInitialShape) {
   const std::string csv = slurp(dir / "out" / "work-precision.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5) << csv;
 }
+
+// @req R-ACC-5 R-ACC-2
+// --peers: in a build with SUNDIALS (FLEXB_PEERS_BUILT) the study on 2 elements (Radau IIA's
+// error rule and the two peers, 5 tolerances) has cvode-bdf and ida rows in the CSV, a
+// "peers" object in the JSON and the ratio lines on standard output; in a build without it
+// the command exits 2 saying flexb was built without SUNDIALS and which package to install.
+TEST(FlexbAccuracy, PeersBesideFlexb) {
+  const fs::path dir = work_dir("peers");
+  const fs::path scene = short_scene(dir);
+  const fs::path out = dir / "out";
+  const auto r = run_flexb({"accuracy", scene.string(), "--out", out.string(), "--elements", "2",
+                            "--methods", "radau-error", "--tolerances", "5", "--reference-steps",
+                            "256", "--min-cpu", "0", "--no-plot", "--quiet", "--peers"});
+#if FLEXB_PEERS_BUILT
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "peers (SUNDIALS 6.")) << r.out;
+  const std::string csv = slurp(out / "work-precision.csv");
+  EXPECT_TRUE(contains(csv, "\ncvode-bdf,2,")) << csv;
+  EXPECT_TRUE(contains(csv, "\nida,2,")) << csv;
+  const std::string json = slurp(out / "work-precision.json");
+  EXPECT_TRUE(contains(json, "\"peers\"")) << json;
+  EXPECT_TRUE(contains(json, "\"cvode-bdf\"")) << json;
+#else
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(contains(r.err, "built without SUNDIALS")) << r.err;
+  EXPECT_TRUE(contains(r.err, "libsundials-dev")) << r.err;
+  EXPECT_FALSE(fs::exists(out / "work-precision.csv"));
+#endif
+}
