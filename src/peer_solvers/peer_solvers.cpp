@@ -512,12 +512,6 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
     s.message = std::string(to_string(o.solver)) + ": the library's objects were not created";
     return s;
   }
-  initial_vectors(lib, y0, v0, o);
-  const int flag = o.solver == Solver::cvode_bdf ? setup_cvode(lib, p, o) : setup_ida(lib, p, o);
-  if (flag != 0) {
-    failed(s, p, flag, to_string(o.solver));
-    return s;
-  }
   // The output times at t_start are the initial state.
   std::size_t first = 0;
   while (first < times.size() && times[first] <= o.t_start) {
@@ -525,6 +519,14 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
       sink(times[first], y0, v0);
     }
     ++first;
+  }
+  initial_vectors(lib, y0, v0, o);
+  const int flag = o.solver == Solver::cvode_bdf ? setup_cvode(lib, p, o) : setup_ida(lib, p, o);
+  if (flag != 0) {
+    failed(s, p, flag, to_string(o.solver));
+    s.formations = p.formations;
+    s.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    return s;
   }
   march(lib, p, o, times.subspan(first), sink, s);
   read_counters(lib, s);

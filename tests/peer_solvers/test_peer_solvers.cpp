@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,33 @@ public:
     out.F = la::zeros(2);
     return {};
   }
+};
+
+/// The oscillator whose matrices cannot be formed after t = 0.1 s (a failed sub-problem), or
+/// that throws there (a violated pre-condition), or whose M is singular from the start.
+class FailingOscillator final : public flexb::dyn::SecondOrderSystem {
+public:
+  enum class Mode { status, exception, singular_mass };
+  explicit FailingOscillator(const Mode mode) : mode_(mode) {}
+  [[nodiscard]] la::Index n_dofs() const override { return 2; }
+  [[nodiscard]] flexb::dyn::FormResult matrices(const double t,
+                                                flexb::dyn::SystemMatrices& out) const override {
+    const Oscillator good;
+    (void)good.matrices(t, out);
+    if (mode_ == Mode::singular_mass) {
+      out.M(1, 1) = 0.0;
+    }
+    if (t > 0.1 && mode_ == Mode::status) {
+      return {flexb::dyn::FormStatus::numerical_failure, "the test's failure"};
+    }
+    if (t > 0.1 && mode_ == Mode::exception) {
+      throw flexb::InvalidArgument("FailingOscillator", "t", std::to_string(t), "t <= 0.1 s");
+    }
+    return {};
+  }
+
+private:
+  Mode mode_;
 };
 
 double exact(const double t, const double y0) {
@@ -180,4 +208,33 @@ TEST(PeerSolvers, RunIsCheckedAtTheBoundary) {
   EXPECT_TRUE(refused(ok, y, {0.5, 0.4}, "output_times[1]"));
   EXPECT_TRUE(refused(ok, y, {1.5}, "output_times[0]"));
   EXPECT_NO_THROW(peer::check_run(sys, y, v, ok, std::vector<double>{0.0, 0.5, 1.0}));
+}
+
+// @req R-ACC-5
+// A failure of the system is a status, never an exception through the library: matrices that
+// cannot be formed after 0.1 s, a pre-condition violated there (InvalidArgument inside the
+// callback) and a singular M at the start each end the run of both solvers with
+// system_failure, its message naming the cause; the output times before 0.1 s were delivered.
+TEST(PeerSolvers, SystemFailuresAreStatuses) {
+  if (!peer::available()) {
+    GTEST_SKIP() << peer::description();
+  }
+  using Mode = FailingOscillator::Mode;
+  const std::vector<double> grid{0.0, 0.05, 0.5};
+  for (const peer::Solver solver : peer::all_solvers()) {
+    for (const auto& [mode, cause] : {std::pair{Mode::status, "the test's failure"},
+                                      std::pair{Mode::exception, "t <= 0.1 s"},
+                                      std::pair{Mode::singular_mass, "numerically singular"}}) {
+      const FailingOscillator sys(mode);
+      peer::Options o;
+      o.solver = solver;
+      int outputs = 0;
+      const peer::Summary s = peer::integrate(
+          sys, la::Vector::Ones(2), la::zeros(2), o, grid,
+          [&](double, const la::Vector&, const la::Vector&) { ++outputs; });
+      EXPECT_EQ(s.status, peer::Status::system_failure) << peer::to_string(solver) << " " << cause;
+      EXPECT_NE(s.message.find(cause), std::string::npos) << s.message;
+      EXPECT_EQ(outputs, mode == Mode::singular_mass ? 1 : 2) << s.message;
+    }
+  }
 }
