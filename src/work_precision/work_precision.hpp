@@ -232,8 +232,8 @@ private:
 
 /// The least CPU time (s) any of `methods` needs for a given time error (m) on n elements, and
 /// which method: along each method's completed runs (tolerance order) with time_error > 0 and
-/// cpu_seconds > 0, cpu_seconds interpolated log–log in time_error between the first two
-/// consecutive runs that bracket it. cpu NaN when none brackets it.
+/// cpu_seconds > 0, cpu_seconds interpolated log–log in time_error between two consecutive
+/// runs that bracket it; the least over such pairs and methods. cpu NaN when none brackets it.
 struct CpuAt {
   double cpu_seconds = NAN;
   Method method = Method::newmark_constant;
