@@ -485,7 +485,8 @@ TEST(Portability, DependenciesAreDebianPackagesOnly) {
       {"CLI11", "libcli11-dev"},       {"Boost", "libboost-dev"},
       {"Python3", "python3"},          {"GTest", "libgtest-dev"},
       {"benchmark", "libbenchmark-dev"}, {"Threads", "build-essential"},
-      {"TBB", "libtbb-dev"},           {"MPI", "libopenmpi-dev"}};
+      {"TBB", "libtbb-dev"},           {"MPI", "libopenmpi-dev"},
+      {"SUNDIALS", "libsundials-dev"}};
   const std::string setup = read(kSource / "tools" / "setup");
   EXPECT_TRUE(contains(setup, "apt-get install"));
   for (const char* fetch : {"pip install", "pip3 install", "curl ", "wget ", "git clone"}) {
