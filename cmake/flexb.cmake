@@ -50,8 +50,11 @@ function(flexb_test)
   foreach(e IN LISTS T_EXTERNAL)
     target_link_libraries(${T_NAME} PRIVATE ${e})
   endforeach()
+  # FLEXB_TEST_PEERS: 1 when the peer solvers are built in (SUNDIALS found), 0 otherwise; a test
+  # of one configuration is compiled only in it, so that no test is skipped at run time.
   target_compile_definitions(${T_NAME} PRIVATE
-    FLEXB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLEXB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    FLEXB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLEXB_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    FLEXB_TEST_PEERS=$<BOOL:${FLEXB_HAVE_SUNDIALS}>)
   # FLEXB_TEST_CXX_FLAGS: options for the test program's own sources only, after
   # CMAKE_CXX_FLAGS (preset check: see the reason there).
   if(FLEXB_TEST_CXX_FLAGS)

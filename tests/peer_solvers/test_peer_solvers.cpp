@@ -66,6 +66,7 @@ private:
   Mode mode_;
 };
 
+#if FLEXB_TEST_PEERS  // the runs need the library
 double exact(const double t, const double y0) {
   const double wd = kOmega * std::sqrt(1.0 - kZeta * kZeta);
   return std::exp(-kZeta * kOmega * t) *
@@ -104,8 +105,11 @@ OscillatorRun run_oscillator(const peer::Solver solver, const double tol) {
   return r;
 }
 
+#endif
+
 }  // namespace
 
+#if FLEXB_TEST_PEERS  // built with SUNDIALS
 // @req R-ACC-5
 // CVODE (BDF) and IDA on the damped oscillator (exact solution above), 2 s (about 3 periods),
 // rtol = atol = 1e-4, 1e-6, 1e-8: each run completes, calls the sink at all 101 output times,
@@ -114,9 +118,6 @@ OscillatorRun run_oscillator(const peer::Solver solver, const double tol) {
 // IDA 31×, 66×) and stays below 100 × tol (the global error over three periods accumulates
 // the local errors of a few hundred steps; measured CVODE 25, 43, 54 × tol, IDA 8, 25, 38).
 TEST(PeerSolvers, ErrorFallsWithTheTolerance) {
-  if (!peer::available()) {
-    GTEST_SKIP() << peer::description();
-  }
   for (const peer::Solver s : peer::all_solvers()) {
     double previous = HUGE_VAL;
     for (const double tol : {1e-4, 1e-6, 1e-8}) {
@@ -133,6 +134,7 @@ TEST(PeerSolvers, ErrorFallsWithTheTolerance) {
     }
   }
 }
+#endif
 
 // @req R-ACC-5
 // The library's version is named; the names of the solvers and statuses are stable; a run
@@ -142,9 +144,8 @@ TEST(PeerSolvers, NamesAndBudget) {
   EXPECT_EQ(peer::solver_from_string("ida"), peer::Solver::ida);
   EXPECT_FALSE(peer::solver_from_string("lsoda").has_value());
   EXPECT_EQ(peer::to_string(peer::Status::budget_exceeded), "budget-exceeded");
-  if (!peer::available()) {
-    GTEST_SKIP() << peer::description();
-  }
+#if FLEXB_TEST_PEERS  // built with SUNDIALS
+  ASSERT_TRUE(peer::available());
   EXPECT_EQ(peer::description().rfind("SUNDIALS 6.", 0), 0U) << peer::description();
   const Oscillator sys;
   peer::Options o;
@@ -152,21 +153,23 @@ TEST(PeerSolvers, NamesAndBudget) {
   const peer::Summary s = peer::integrate(sys, la::Vector::Ones(2), la::zeros(2), o, {}, {});
   EXPECT_EQ(s.status, peer::Status::budget_exceeded);
   EXPECT_NE(s.message.find("max_steps = 3"), std::string::npos) << s.message;
+#else
+  EXPECT_FALSE(peer::available());
+#endif
 }
 
+#if !FLEXB_TEST_PEERS  // built without SUNDIALS
 // @req R-ACC-5
 // A build without SUNDIALS (CMake -DFLEXB_WITH_SUNDIALS=OFF, or libsundials-dev absent): the
 // description names the missing package, and a run returns unavailable with that message.
 TEST(PeerSolvers, WithoutTheLibraryTheRunSaysSo) {
-  if (peer::available()) {
-    GTEST_SKIP() << "built with " << peer::description();
-  }
   EXPECT_NE(peer::description().find("libsundials-dev"), std::string::npos);
   const Oscillator sys;
   const peer::Summary s = peer::integrate(sys, la::Vector::Ones(2), la::zeros(2), {}, {}, {});
   EXPECT_EQ(s.status, peer::Status::unavailable);
   EXPECT_EQ(s.message, peer::description());
 }
+#endif
 
 // @req R-ACC-5
 // Every pre-condition of check_run throws InvalidArgument naming the value.
@@ -210,15 +213,13 @@ TEST(PeerSolvers, RunIsCheckedAtTheBoundary) {
   EXPECT_NO_THROW(peer::check_run(sys, y, v, ok, std::vector<double>{0.0, 0.5, 1.0}));
 }
 
+#if FLEXB_TEST_PEERS  // built with SUNDIALS
 // @req R-ACC-5
 // A failure of the system is a status, never an exception through the library: matrices that
 // cannot be formed after 0.1 s, a pre-condition violated there (InvalidArgument inside the
 // callback) and a singular M at the start each end the run of both solvers with
 // system_failure, its message naming the cause; the output times before 0.1 s were delivered.
 TEST(PeerSolvers, SystemFailuresAreStatuses) {
-  if (!peer::available()) {
-    GTEST_SKIP() << peer::description();
-  }
   using Mode = FailingOscillator::Mode;
   const std::vector<double> grid{0.0, 0.05, 0.5};
   for (const peer::Solver solver : peer::all_solvers()) {
@@ -238,3 +239,4 @@ TEST(PeerSolvers, SystemFailuresAreStatuses) {
     }
   }
 }
+#endif

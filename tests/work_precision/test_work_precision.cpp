@@ -467,6 +467,7 @@ TEST(WorkPrecision, ProgressCountsTheRunsAsTheResultDoes) {
   EXPECT_EQ(calls.back().index + 1, calls.back().total);
 }
 
+#if FLEXB_TEST_PEERS  // built with SUNDIALS
 // @req R-ACC-5
 // The peers in the study (test case 1 undamped from its first mode, 2 elements, 0.03 s;
 // Radau IIA's error rule, CVODE and IDA at tolerances 1e-4 … 1e-8; a fine time reference,
@@ -481,9 +482,6 @@ TEST(WorkPrecision, ProgressCountsTheRunsAsTheResultDoes) {
 // and the peers agree on the reference. The CSV names the peers; the equal-accuracy ratio of
 // flexb over CVODE exists at some time error.
 TEST(WorkPrecision, PeersRunOnTheSameSystems) {
-  if (!flexb::peer::available()) {
-    GTEST_SKIP() << flexb::peer::description();
-  }
   wp::StudySpec spec = tc1(0.03, {2});
   spec.methods = {wp::Method::radau_error, wp::Method::cvode_bdf, wp::Method::ida};
   spec.tolerance_offset = 1;  // 1e-4 … 1e-8
@@ -514,13 +512,12 @@ TEST(WorkPrecision, PeersRunOnTheSameSystems) {
   EXPECT_EQ(wp::method_from_string("cvode-bdf"), wp::Method::cvode_bdf);
   EXPECT_EQ(wp::peer_methods().size(), 2U);
 }
+#endif
 
+#if !FLEXB_TEST_PEERS  // built without SUNDIALS
 // @req R-ACC-5
 // A study that asks for a peer in a build without SUNDIALS is refused, naming the package.
 TEST(WorkPrecision, PeersRefusedWithoutTheLibrary) {
-  if (flexb::peer::available()) {
-    GTEST_SKIP() << "built with " << flexb::peer::description();
-  }
   wp::StudySpec spec = tc1(0.05, {2});
   spec.methods = {wp::Method::cvode_bdf};
   try {
@@ -530,3 +527,4 @@ TEST(WorkPrecision, PeersRefusedWithoutTheLibrary) {
     EXPECT_NE(std::string(e.what()).find("libsundials-dev"), std::string::npos) << e.what();
   }
 }
+#endif
