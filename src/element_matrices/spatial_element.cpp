@@ -420,7 +420,11 @@ void gauss_moments(const SpatialKinematics& kin, const SpatialProperties& props,
     F(q) = axial_coefficient(c.w(q) * l, c.xi(q) * l, kin, props, mo, terms, rotation);
   }
   a.kxx.noalias() = (v.N_xx * (l * c.w).asDiagonal()) * v.N_xx.transpose();
-  a.g.noalias() = (v.N_x * F.asDiagonal()) * v.N_x.transpose();
+  // The inner product named (Eigen evaluates it into a temporary either way): GCC 12 at -O1
+  // with the sanitizers reports a false -Wmaybe-uninitialized in Eigen's evaluator of the
+  // nested product.
+  const la::Matrix4 nF = v.N_x * F.asDiagonal();
+  a.g.noalias() = nF * v.N_x.transpose();
   a.r = {la::Vector4::Zero(), la::Vector4::Zero()};
   if (loads) {
     la::Matrix4 lw;  // columns: W f_y, W f_z, W h_y − Ẇ f_y − W ḟ_y, … of each point (rows)
