@@ -3,8 +3,11 @@
 // the mesh order, the equal-accuracy step ratio) and the plot DIR/work-precision.png (unless
 // --no-plot; --plot=FILE puts it elsewhere). With --peers the study also runs SUNDIALS CVODE
 // (BDF) and IDA on the same systems (src/peer_solvers) and prints flexb's CPU against theirs.
+// A spatial scene (beam.model = "spatial", Ch. 6) is studied on its SpatialBeamSystem, measuring
+// the tip's y and z: a run's error is the larger of the two, each reported in the CSV.
 #include "contracts/contracts.hpp"
 #include "data_base/data_base.hpp"
+#include "dynamic_equations/spatial_system.hpp"
 #include "dynamic_equations/static_shape.hpp"
 #include "flexb/command.hpp"
 #include "linear_algebra/linear_algebra.hpp"
@@ -36,6 +39,7 @@ struct AccuracyOptions {
   int tolerances = 6;
   int reference_steps = 4096;
   double min_cpu = 0.02;
+  double time_scale = 0.0;
   bool no_plot = false;
   bool peers = false;
   AnalysisOptions analysis;
@@ -64,21 +68,60 @@ wp::InitialShape initial_shape(const scene::Scene& s) {
   };
 }
 
-wp::StudySpec study_spec(const scene::Scene& s, const AccuracyOptions& o) {
+/// A spatial scene's system on the model of any element count (flexb run's spatial_run_of on
+/// that mesh): the SpatialBeamSystem with EI_y and the rotation of scene::spatial_spec,
+/// Y(t_start) the static tip-load shape with the tip at (initial.tip_deflection,
+/// initial.tip_deflection_z) (Sec. 6.7.3), measuring the tip's y and z.
+wp::SystemFactory spatial_system(const scene::Scene& s) {
+  return [s](const db::Model& model) {
+    scene::SpatialSpec sp = scene::spatial_spec(s, model);
+    auto system =
+        std::make_unique<dyn::SpatialBeamSystem>(model, std::move(sp.EI_y), sp.rotation);
+    wp::MeshSystem m;
+    m.initial = system->tip_load_shape(model.axial_state(s.derived.t_start).L,
+                                       s.initial.tip_deflection, s.initial.tip_deflection_z);
+    if (m.initial.size() != system->n_dofs()) {
+      throw s.error("initial.tip_deflection", out::format_double(s.initial.tip_deflection),
+                    "a model whose static stiffness in each plane is regular (the tip-load "
+                    "shape of Sec. 6.7.3 is singular on " +
+                        std::to_string(model.n_elements()) + " elements)");
+    }
+    for (const int c : {0, 1}) {
+      m.measured.push_back(
+          system->free_dof(dyn::SpatialBeamSystem::node_dof(model.tip_node(), c)));
+    }
+    m.system = std::move(system);
+    return m;
+  };
+}
+
+/// The scene's pre-conditions of a study: a beam scene with [time], a free tip, a deflection.
+void require_study_scene(const scene::Scene& s) {
   scene::require_beam_scene(s, "flexb accuracy", true);
-  scene::require_planar_scene(s, "flexb accuracy");
   if (s.tip.support != scene::Support::free) {
     throw s.error("tip.support", scene::to_string(s.tip.support),
                   "\"free\" (the study measures the tip deflection)");
   }
-  if (s.initial.shape == scene::InitialShape::tip_deflection && s.initial.tip_deflection == 0.0) {
+  if (s.initial.shape == scene::InitialShape::tip_deflection && s.initial.tip_deflection == 0.0 &&
+      s.initial.tip_deflection_z == 0.0) {
     throw s.error("initial.tip_deflection", "0",
                   "a non-zero initial deflection (a beam at rest stays at rest: no error to "
                   "measure)");
   }
+}
+
+wp::StudySpec study_spec(const scene::Scene& s, const AccuracyOptions& o) {
+  require_study_scene(s);
   wp::StudySpec spec;
   spec.model = scene::model_spec(s);
-  spec.initial = initial_shape(s);
+  if (s.is_spatial()) {
+    spec.system = spatial_system(s);
+    spec.measured = {"tip_y", "tip_z"};
+    spec.other_planes = {scene::out_of_plane_spec(s)};
+  } else {
+    spec.initial = initial_shape(s);
+  }
+  spec.time_scale = o.time_scale;
   spec.t_start = s.time->start;
   spec.t_end = s.time->end;
   spec.elements = o.elements;
@@ -155,7 +198,8 @@ out::Json summary_json(const scene::Scene& s, const wp::StudySpec& spec,
   j.set("effects", out::Json::strings(s.effects.names()));
   j.set("status", r.reference_failed ? "reference failed: " + r.message : std::string("completed"));
   j.set("t_start", spec.t_start).set("t_end", spec.t_end);
-  j.set("time_scale_s", r.time_scale);
+  j.set("time_scale_s", r.time_scale).set("time_scale_given", spec.time_scale > 0.0);
+  j.set("measured", out::Json::strings(r.measured));
   j.set("output_points", static_cast<std::int64_t>(r.grid.size()));
   j.set("rho_infinity", spec.rho_infinity);
   out::Json refs = out::Json::Array{};
@@ -282,7 +326,8 @@ Registration register_accuracy(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "accuracy",
       "Work-precision study: error against CPU time for each integrator and step control, "
-      "tolerance and element count, with the time and mesh errors separated");
+      "tolerance and element count, with the time and mesh errors separated (the tip "
+      "deflection; of a spatial scene tip y and z, the error the larger of the two)");
   auto opts = std::make_shared<AccuracyOptions>();
   add_scene_argument(*cmd, opts->scene);
   cmd->add_option("--out", opts->out, "Directory for work-precision.csv, .json and .png")
@@ -308,6 +353,11 @@ Registration register_accuracy(CLI::App& app) {
   cmd->add_option("--min-cpu", opts->min_cpu,
                   "Repeat each run until it has taken this much CPU time, s (default 0.02)")
       ->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--time-scale", opts->time_scale,
+                  "The time scale T the constant steps (T/16, T/32, ...) and the time references "
+                  "are built on, s (default: computed, min(T_1, L/|dL/dt|) over the run; give "
+                  "one to compare two scenes' studies on the same steps)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-plot", opts->no_plot, "Do not draw work-precision.png");
   cmd->add_flag("--peers", opts->peers,
                 "Also run the peer solvers SUNDIALS CVODE (BDF) and IDA on the same systems "

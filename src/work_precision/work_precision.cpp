@@ -12,10 +12,13 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <ostream>
+#include <span>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace flexb::wp {
 
@@ -63,17 +66,27 @@ std::string short_number(const double x) {
 /// 2π/ω_1(L(t)) the first natural period of the stationary beam (finest mesh), L/|L̇| the time
 /// in which the length changes by itself (short at the start of a parabolic extrusion). It only
 /// scales the step sequences and the reference's step.
+/// With other_planes: T_1 is the least over the planes (the largest ω_1). A given
+/// spec.time_scale is taken as it is.
 double time_scale(const StudySpec& spec) {
-  const db::Model model(with_elements(spec.model, spec.elements.back()));
+  if (spec.time_scale > 0.0) {
+    return spec.time_scale;
+  }
+  std::vector<db::Model> planes{db::Model(with_elements(spec.model, spec.elements.back()))};
+  for (const db::ModelSpec& p : spec.other_planes) {
+    planes.emplace_back(with_elements(p, spec.elements.back()));
+  }
   double omega = 0.0;
   double scale = HUGE_VAL;
   constexpr int kSamples = 64;
   for (int i = 0; i <= kSamples; ++i) {
     const double t = spec.t_start + (spec.t_end - spec.t_start) * i / kSamples;
-    const db::AxialState a = model.axial_state(t);
-    const dyn::ModalResult m = dyn::natural_frequencies(model, a.L);
-    if (m.status == la::Status::success && m.omega.size() > 0) {
-      omega = std::max(omega, m.omega(0));
+    const db::AxialState a = planes.front().axial_state(t);
+    for (const db::Model& model : planes) {
+      const dyn::ModalResult m = dyn::natural_frequencies(model, a.L);
+      if (m.status == la::Status::success && m.omega.size() > 0) {
+        omega = std::max(omega, m.omega(0));
+      }
     }
     if (a.L_dot != 0.0) {
       scale = std::min(scale, a.L / std::abs(a.L_dot));
@@ -111,18 +124,23 @@ void repeat_for_cpu(Result& out, const double min_cpu_seconds, Once&& once) {
   out.cpu_seconds /= out.repeats;
 }
 
-Sampled run_sampled(const dyn::BeamSystem& system, const la::Vector& y0,
-                    const std::vector<double>& grid, const integ::Options& options,
-                    const double min_cpu_seconds) {
-  const la::Index tip = tip_index(system.model());
-  const la::Vector v0 = la::zeros(system.n_dofs());
+/// The integration of one mesh: its system, Y(t_start) and measured DOFs (MeshSystem).
+Sampled run_sampled(const MeshSystem& mesh, const std::vector<double>& grid,
+                    const integ::Options& options, const double min_cpu_seconds) {
+  const la::Vector v0 = la::zeros(mesh.system->n_dofs());
   Sampled out;
   repeat_for_cpu(out, min_cpu_seconds, [&](std::vector<double>& samples) {
-    HermiteSampler sampler(grid);
-    out.summary = integ::integrate(system, y0, v0, options, [&](const integ::Sample& s) {
-      sampler.add(s.state.t, s.state.y(tip), s.state.v(tip));
-    });
-    samples = sampler.samples();
+    std::vector<HermiteSampler> samplers(mesh.measured.size(), HermiteSampler(grid));
+    out.summary =
+        integ::integrate(*mesh.system, mesh.initial, v0, options, [&](const integ::Sample& s) {
+          for (std::size_t d = 0; d < samplers.size(); ++d) {
+            samplers[d].add(s.state.t, s.state.y(mesh.measured[d]), s.state.v(mesh.measured[d]));
+          }
+        });
+    samples.clear();
+    for (const HermiteSampler& h : samplers) {
+      samples.insert(samples.end(), h.samples().begin(), h.samples().end());
+    }
     return out.summary.status == integ::Status::completed;
   });
   return out;
@@ -184,7 +202,11 @@ std::string_view tolerance_kind(const Method method) {
 
 void check_spec(const StudySpec& spec) {
   constexpr const char* where = "wp::StudySpec";
-  require(static_cast<bool>(spec.initial), where, "initial", 0.0, "an initial-shape function");
+  require(static_cast<bool>(spec.initial) || static_cast<bool>(spec.system), where, "initial", 0.0,
+          "an initial-shape function (or a system factory)");
+  require(!spec.measured.empty(), where, "measured.size()", 0.0, "at least one measured DOF");
+  require(std::isfinite(spec.time_scale) && spec.time_scale >= 0.0, where, "time_scale",
+          spec.time_scale, "0 (computed) or a time scale > 0 s");
   require(std::isfinite(spec.t_start), where, "t_start", spec.t_start, "a finite time in s");
   require(std::isfinite(spec.t_end) && spec.t_end > spec.t_start, where, "t_end", spec.t_end,
           "a finite time > t_start = " + format_value(spec.t_start) + " s");
@@ -384,11 +406,33 @@ std::vector<double> output_grid(const StudySpec& spec) {
   return grid;
 }
 
-/// The beam system and the initial state of each mesh.
-struct Meshes {
-  std::vector<dyn::BeamSystem> systems;
-  std::vector<la::Vector> initial;
-};
+/// The system of each mesh (MeshSystem), in the order of spec.elements.
+using Meshes = std::vector<MeshSystem>;
+
+/// The mesh's system: spec.system's, or the planar BeamSystem measuring the tip deflection.
+/// Pre (InvalidArgument): Y(t_start) of the system's size; measured DOFs inside it, as many
+/// as spec.measured names.
+MeshSystem mesh_system(const StudySpec& spec, const db::Model& model) {
+  MeshSystem m;
+  if (spec.system) {
+    m = spec.system(model);
+  } else {
+    m.system = std::make_unique<dyn::BeamSystem>(model);
+    m.initial = spec.initial(model);
+    m.measured = {tip_index(model)};
+  }
+  require(m.system != nullptr, "wp::StudySpec", "system(model)", 0.0, "a system");
+  require(m.initial.size() == m.system->n_dofs(), "wp::StudySpec", "initial(model).size()",
+          static_cast<double>(m.initial.size()), "the model's number of DOFs");
+  require(m.measured.size() == spec.measured.size(), "wp::StudySpec", "measured DOFs",
+          static_cast<double>(m.measured.size()),
+          "one per name of measured (" + std::to_string(spec.measured.size()) + ")");
+  for (const la::Index i : m.measured) {
+    require(i >= 0 && i < m.system->n_dofs(), "wp::StudySpec", "measured DOF",
+            static_cast<double>(i), "a free DOF of the system");
+  }
+  return m;
+}
 
 /// 1. The time reference of each mesh: Newmark (1/4, 1/2) at constant Δt = span/N, span/2N and
 ///    span/4N; R_n = Richardson of the two finer runs with the method's order 2; its
@@ -402,17 +446,12 @@ bool mesh_references(const StudySpec& spec, Meshes& meshes, StudyResult& result,
   const long n_base = std::max(16L, static_cast<long>(std::ceil(0.25 * steps_per_second * span)));
   for (const int n : spec.elements) {
     report.reference(std::to_string(n) + " elements");
-    const db::Model model(with_elements(spec.model, n));
-    meshes.systems.emplace_back(model);
-    meshes.initial.push_back(spec.initial(model));
-    require(meshes.initial.back().size() == model.n_dofs(), "wp::StudySpec",
-            "initial(model).size()", static_cast<double>(meshes.initial.back().size()),
-            "the model's number of DOFs");
+    meshes.push_back(mesh_system(spec, db::Model(with_elements(spec.model, n))));
     std::array<Sampled, 3> runs;
     integ::Options o = run_options(spec, Method::newmark_constant, 1.0);
     for (std::size_t i = 0; i < runs.size(); ++i) {
       o.dt = span / static_cast<double>(n_base << i);
-      runs[i] = run_sampled(meshes.systems.back(), meshes.initial.back(), result.grid, o, 0.0);
+      runs[i] = run_sampled(meshes.back(), result.grid, o, 0.0);
       if (runs[i].summary.status != integ::Status::completed) {
         result.reference_failed = true;
         result.message = "the time reference of " + std::to_string(n) +
@@ -479,18 +518,19 @@ struct PeerSampled {
   int repeats = 0;
 };
 
-PeerSampled run_peer(const dyn::BeamSystem& system, const la::Vector& y0,
-                     const std::vector<double>& grid, const peer::Options& options,
-                     const double min_cpu_seconds) {
-  const la::Index tip = tip_index(system.model());
-  const la::Vector v0 = la::zeros(system.n_dofs());
+PeerSampled run_peer(const MeshSystem& mesh, const std::vector<double>& grid,
+                     const peer::Options& options, const double min_cpu_seconds) {
+  const la::Vector v0 = la::zeros(mesh.system->n_dofs());
   PeerSampled out;
   repeat_for_cpu(out, min_cpu_seconds, [&](std::vector<double>& samples) {
-    samples.assign(grid.size(), NAN);
+    samples.assign(grid.size() * mesh.measured.size(), NAN);
     std::size_t k = 0;
-    out.summary = peer::integrate(system, y0, v0, options, grid,
+    out.summary = peer::integrate(*mesh.system, mesh.initial, v0, options, grid,
                                   [&](double /*t*/, const la::Vector& y, const la::Vector& /*v*/) {
-                                    samples[k++] = y(tip);
+                                    for (std::size_t d = 0; d < mesh.measured.size(); ++d) {
+                                      samples[d * grid.size() + k] = y(mesh.measured[d]);
+                                    }
+                                    ++k;
                                   });
     return out.summary.status == peer::Status::completed;
   });
@@ -528,6 +568,16 @@ Row row_of(const StudySpec& spec, const StudyResult& result, const Method m, con
   const bool done = status == integ::Status::completed;
   row.time_error = done ? max_difference(s.tip, result.references[e].tip) : NAN;
   row.error = done ? max_difference(s.tip, result.reference_tip) : NAN;
+  // Each measured DOF's part of the histories (laid out one after the other).
+  const std::size_t n = result.grid.size();
+  for (std::size_t d = 0; d < spec.measured.size(); ++d) {
+    const auto part = [&](const std::vector<double>& h) {
+      return std::span<const double>(h).subspan(d * n, n);
+    };
+    row.dof_time_errors.push_back(done ? max_difference(part(s.tip), part(result.references[e].tip))
+                                       : NAN);
+    row.dof_errors.push_back(done ? max_difference(part(s.tip), part(result.reference_tip)) : NAN);
+  }
   return row;
 }
 
@@ -536,17 +586,17 @@ Row row_of(const StudySpec& spec, const StudyResult& result, const Method m, con
 Row study_row(const StudySpec& spec, const Meshes& meshes, const StudyResult& result,
               const Method m, const std::size_t e, const double tol) {
   if (is_peer(m)) {
-    const double scale = la::max_abs(meshes.initial[e]);
-    const PeerSampled s =
-        run_peer(meshes.systems[e], meshes.initial[e], result.grid,
-                 peer_options(spec, m, tol, scale, result.time_scale), spec.min_cpu_seconds);
+    const double scale = la::max_abs(meshes[e].initial);
+    const PeerSampled s = run_peer(meshes[e], result.grid,
+                                   peer_options(spec, m, tol, scale, result.time_scale),
+                                   spec.min_cpu_seconds);
     Row row = row_of(spec, result, m, e, tol, s, study_status(s.summary.status));
     row.peer_status = s.summary.status;
     row.estimated_error = NAN;
     return row;
   }
-  const Sampled s = run_sampled(meshes.systems[e], meshes.initial[e], result.grid,
-                                run_options(spec, m, tol), spec.min_cpu_seconds);
+  const Sampled s =
+      run_sampled(meshes[e], result.grid, run_options(spec, m, tol), spec.min_cpu_seconds);
   Row row = row_of(spec, result, m, e, tol, s, s.summary.status);
   row.estimated_error = s.summary.error_estimate;
   return row;
@@ -557,6 +607,7 @@ Row study_row(const StudySpec& spec, const Meshes& meshes, const StudyResult& re
 StudyResult run_study(const StudySpec& spec, const ProgressSink& progress) {
   check_spec(spec);
   StudyResult result;
+  result.measured = spec.measured;
   result.grid = output_grid(spec);
   result.time_scale = time_scale(spec);
 
@@ -680,15 +731,23 @@ double cpu_versus_constant(const StudyResult& result, const Row& row) {
   return row.cpu_seconds / constant_step_cpu_at(result, row.elements, row.time_error);
 }
 
-std::vector<std::string> csv_columns() {
-  return {"method",         "elements",  "tolerance",  "steps",      "cpu_seconds",
+std::vector<std::string> csv_columns(const std::span<const std::string> measured) {
+  std::vector<std::string> c{"method",         "elements",  "tolerance",  "steps",      "cpu_seconds",
           "error",          "time_error", "mesh_error", "reference",  "mesh_order",
           "tolerance_kind", "rejected",  "repeats",    "dt_min",     "dt_max",
           "estimated_error", "reference_uncertainty", "status", "cpu_vs_constant"};
+  if (measured.size() > 1) {
+    for (const std::string& m : measured) {
+      c.push_back("error_" + m);
+      c.push_back("time_error_" + m);
+    }
+  }
+  return c;
 }
 
 void write_csv(const StudyResult& result, std::ostream& out) {
-  out::CsvWriter csv(out, csv_columns());
+  out::CsvWriter csv(out, csv_columns(result.measured));
+  const bool per_dof = result.measured.size() > 1;
   const std::string reference = result.extrapolated ? "richardson" : "finest-mesh";
   for (const Row& r : result.rows) {
     double uncertainty = NAN;
@@ -697,12 +756,18 @@ void write_csv(const StudyResult& result, std::ostream& out) {
         uncertainty = m.uncertainty;
       }
     }
-    csv.row({to_string(r.method), r.elements, r.tolerance, static_cast<std::int64_t>(r.steps),
-             r.cpu_seconds, r.error, r.time_error, r.mesh_error, reference, result.mesh_order,
-             tolerance_kind(r.method), static_cast<std::int64_t>(r.rejected), r.repeats,
-             r.dt_min, r.dt_max, r.estimated_error, uncertainty,
-             is_peer(r.method) ? peer::to_string(r.peer_status) : integ::to_string(r.status),
-             cpu_versus_constant(result, r)});
+    std::vector<out::CsvCell> cells{
+        to_string(r.method), r.elements, r.tolerance, static_cast<std::int64_t>(r.steps),
+        r.cpu_seconds, r.error, r.time_error, r.mesh_error, reference, result.mesh_order,
+        tolerance_kind(r.method), static_cast<std::int64_t>(r.rejected), r.repeats,
+        r.dt_min, r.dt_max, r.estimated_error, uncertainty,
+        is_peer(r.method) ? peer::to_string(r.peer_status) : integ::to_string(r.status),
+        cpu_versus_constant(result, r)};
+    for (std::size_t d = 0; per_dof && d < result.measured.size(); ++d) {
+      cells.emplace_back(r.dof_errors[d]);
+      cells.emplace_back(r.dof_time_errors[d]);
+    }
+    csv.row(cells);
   }
 }
 

@@ -13,6 +13,8 @@
 //   time_error  = max_k |y_run(t_k) − R_n(t_k)|     (R_n: the time-converged reference, n elements)
 //   mesh_error  = max_k |R_n(t_k) − R_∞(t_k)|       (R_∞: extrapolated in the element count)
 //   error       = max_k |y_run(t_k) − R_∞(t_k)|     (total; ≤ time_error + mesh_error)
+// The measured DOF is the tip deflection of the planar beam, or those a SystemFactory names (the
+// spatial beam's tip y and z, R-SPAT-7): the maxima above are then over them all.
 // Beside flexb's integrators a study can run the peer solvers (peer_solvers: SUNDIALS CVODE and
 // IDA) on the same beam systems, the same initial states and the same output grid, their CPU
 // time measured the same way (processor time of the run, no output written).
@@ -26,6 +28,7 @@
 #include <cmath>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -63,6 +66,16 @@ enum class Method {
 /// Y(t_start) of the model of a given element count (Ẏ(t_start) = 0).
 using InitialShape = std::function<la::Vector(const db::Model&)>;
 
+/// The system a study integrates on the model of one element count, its Y(t_start) (Ẏ = 0)
+/// and the free DOFs it measures (StudySpec::measured names them, in this order).
+struct MeshSystem {
+  std::unique_ptr<dyn::SecondOrderSystem> system;
+  la::Vector initial;
+  std::vector<la::Index> measured;
+};
+/// The MeshSystem of the model of a given element count (the spatial beam of a spatial scene).
+using SystemFactory = std::function<MeshSystem(const db::Model&)>;
+
 /// What a study is asked to do. Times in s.
 struct StudySpec {
   /// The scene's model: one protruding region (root clamped, no extra constraints, no
@@ -70,6 +83,18 @@ struct StudySpec {
   /// `elements`.
   db::ModelSpec model;
   InitialShape initial;              ///< Y(t_start) for each mesh; not identically zero at the tip
+  /// The system of each mesh; empty: the planar dyn::BeamSystem of the model, Y(t_start) =
+  /// initial(model), measuring the tip deflection (then `initial` is required).
+  SystemFactory system;
+  /// The names of the measured DOFs, one per MeshSystem::measured (e.g. tip_y, tip_z); the
+  /// planar system measures {"tip_y"}. With several, a run's error is the largest over them.
+  std::vector<std::string> measured{"tip_y"};
+  /// Further planar models whose first natural period also bounds the time scale T (a spatial
+  /// beam's x–z plane, EI_y); the element count replaced as for `model`.
+  std::vector<db::ModelSpec> other_planes;
+  /// The time scale T that scales the steps, s; 0: computed, min(T_1, L/|L̇|) (time_scale).
+  /// ≥ 0 (given: studies of two scenes on the same Δt sequences).
+  double time_scale = 0.0;
   double t_start = 0.0;
   double t_end = 1.0;                ///< > t_start
   std::vector<int> elements{2, 4, 8, 16};  ///< ascending, ≥ 1 each, at least one
@@ -109,6 +134,10 @@ struct Row {
   double mesh_error = 0.0;     ///< max |R_n − R_∞|, m (the mesh's part, same for every row of n)
   double dt_min = 0.0;         ///< s
   double dt_max = 0.0;         ///< s
+  /// Per measured DOF (StudySpec::measured): max error against R_∞ and against R_n, m;
+  /// error and time_error are their largest.
+  std::vector<double> dof_errors{};
+  std::vector<double> dof_time_errors{};
   double estimated_error = 0.0;  ///< the integrator's own accumulated estimate (relative; NaN
                                  ///< for a peer, whose estimate is not reported)
   /// completed, or why not. A peer's status maps completed → completed, budget-exceeded →
@@ -126,14 +155,17 @@ struct MeshReference {
   /// estimate of the reference's own error, m.
   double uncertainty = 0.0;
   double mesh_error = 0.0;     ///< max |R_n − R_∞|, m
-  std::vector<double> tip;     ///< R_n on the output grid, m
+  /// R_n on the output grid, m; with several measured DOFs their histories one after the
+  /// other (grid.size() values each, in StudySpec::measured's order).
+  std::vector<double> tip;
 };
 
 /// What a study found.
 struct StudyResult {
   std::vector<double> grid;                ///< output times t_k, s
   std::vector<MeshReference> references;   ///< one per element count, ascending
-  std::vector<double> reference_tip;       ///< R_∞ on the grid, m
+  std::vector<std::string> measured;       ///< the measured DOFs' names (StudySpec::measured)
+  std::vector<double> reference_tip;       ///< R_∞ on the grid, m (laid out as MeshReference::tip)
   bool extrapolated = false;               ///< R_∞ is the Richardson value (else the finest R_n)
   double mesh_order = 0.0;                 ///< p used (estimated or given; 0 when not extrapolated)
   bool mesh_order_estimated = false;
@@ -262,10 +294,11 @@ struct PeerRatio {
 /// The CSV columns: the contract's (method, elements, tolerance, steps, cpu_seconds, error)
 /// first, then time_error, mesh_error, reference, mesh_order, tolerance_kind, rejected,
 /// repeats, dt_min, dt_max, estimated_error, reference_uncertainty, status, cpu_vs_constant
-/// (cpu_versus_constant; empty where NaN).
-[[nodiscard]] std::vector<std::string> csv_columns();
+/// (cpu_versus_constant; empty where NaN). With several measured DOFs (names m) the columns
+/// error_<m> and time_error_<m> follow, for each m.
+[[nodiscard]] std::vector<std::string> csv_columns(std::span<const std::string> measured = {});
 
-/// Writes the rows as CSV (output module's CsvWriter) to out.
+/// Writes the rows as CSV (csv_columns(result.measured)) (output module's CsvWriter) to out.
 void write_csv(const StudyResult& result, std::ostream& out);
 
 }  // namespace flexb::wp

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -203,7 +204,75 @@ std::vector<double> of_plane(const std::string& json, const std::string& key,
   return out;
 }
 
+/// x with round-trip digits (a command-line value).
+std::string round_trip_text(const double x) {
+  std::array<char, 32> b{};
+  (void)std::snprintf(b.data(), b.size(), "%.17g", x);
+  return b.data();
+}
+
+/// work-precision.csv of `flexb accuracy` of the scene text (name.toml in dir) over 20 ms on one
+/// mesh of 2 elements per region, the constant steps of Newmark and generalised-alpha at 5
+/// tolerances, 64 reference steps per time scale, each run once; extra appended.
+Csv accuracy_csv(const fs::path& dir, const std::string& name, const std::string& text,
+                 const std::vector<std::string>& extra = {}) {
+  const fs::path scene = dir / (name + ".toml");
+  std::ofstream(scene) << replace_all(text, "end = 0.05\n", "end = 0.02\n");
+  std::vector<std::string> args{"accuracy", scene.string(), "--out", (dir / name).string(),
+                                "--elements", "2", "--methods", "newmark-constant,galpha-constant",
+                                "--tolerances", "5", "--reference-steps", "64", "--min-cpu", "0",
+                                "--no-plot"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const FlexbRun r = run_flexb(args);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return read_csv(dir / name / "work-precision.csv");
+}
+
 }  // namespace
+
+// @req R-SPAT-7
+// `flexb accuracy` of a spatial scene without rotation (the nested beam, tip at y = 0.01 m,
+// z = 0.005 m) measures tip_y and tip_z: each run's error of tip_y is the planar scene's (EI_z)
+// and that of tip_z the planar scene's with EI_y started from 0.005 m, run on the same steps
+// (--time-scale: the spatial study's T, the least over both planes); error is the larger of the
+// two. Constant steps only: an error control's steps follow the norm over all DOFs, which
+// couples the planes. Measured: the errors agree to 8e-17 m (1e-14 of the 0.01 m tip).
+// Tolerance 1e-11 of the tip (1e-13 m): the same arithmetic on a system twice the size, its
+// round-off (1e-14 of the tip here) free to differ in another build's order of operations.
+TEST(SpatialRun, AccuracyMeasuresBothPlanesAsThePlanarStudies) {
+  const fs::path dir = test_dir("accuracy");
+  std::string spatial = spatial_of(kPlanarNested);
+  spatial = replace_all(spatial, "tip_deflection_z = 0.0\n", "tip_deflection_z = 0.005\n");
+  const Csv s = accuracy_csv(dir, "spatial", spatial);
+  const std::string json = slurp(dir / "spatial" / "work-precision.json");
+  EXPECT_EQ(json_strings(json, "measured"), (std::vector<std::string>{"tip_y", "tip_z"}));
+  const double T = json_number(json, "time_scale_s");
+  ASSERT_GT(T, 0.0);
+  const std::vector<std::string> same_steps{"--time-scale", round_trip_text(T)};
+  const Csv y = accuracy_csv(dir, "planar-y", kPlanarNested, same_steps);
+  const Csv z = accuracy_csv(dir, "planar-z",
+                             replace_all(z_plane_of(kPlanarNested), "tip_deflection = 0.01\n",
+                                         "tip_deflection = 0.005\n"),
+                             same_steps);
+  ASSERT_EQ(s.rows.size(), 10U);
+  ASSERT_EQ(y.rows.size(), s.rows.size());
+  ASSERT_EQ(z.rows.size(), s.rows.size());
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    EXPECT_EQ(s.rows[k][s.col("tolerance")], y.rows[k][y.col("tolerance")]) << "row " << k;
+    EXPECT_EQ(s.rows[k][s.col("tolerance")], z.rows[k][z.col("tolerance")]) << "row " << k;
+    const double ey = y.rows[k][y.col("error")];
+    const double ez = z.rows[k][z.col("error")];
+    EXPECT_GT(ez, 0.0) << "row " << k;
+    EXPECT_TRUE(near(s.rows[k][s.col("error_tip_y")], ey, 0.0, 1e-11 * 0.01)) << "row " << k;
+    EXPECT_TRUE(near(s.rows[k][s.col("error_tip_z")], ez, 0.0, 1e-11 * 0.01)) << "row " << k;
+    EXPECT_TRUE(near(s.rows[k][s.col("time_error_tip_z")], z.rows[k][z.col("time_error")], 0.0,
+                     1e-11 * 0.01))
+        << "row " << k;
+    EXPECT_EQ(s.rows[k][s.col("error")],
+              std::max(s.rows[k][s.col("error_tip_y")], s.rows[k][s.col("error_tip_z")]))
+        << "row " << k;
+  }
+}
 
 // @req R-SPAT-3 R-SPAT-6
 // A spatial scene with only in-plane motion — here the nested beam of Sec. 6.7.3 with its tip
@@ -277,8 +346,8 @@ TEST(SpatialRun, SceneCheckTakesASpatialScene) {
 // @req R-SPAT-3 R-SPAT-4 R-SPAT-5
 // What a spatial run cannot do is refused before anything runs, exit status 2 naming
 // beam.model: the planar beam's --field and --plot with flexb run (--invariants and --animate
-// take the same check), and flexb accuracy (sweep calls the same scene::require_planar_scene,
-// docs/scenes.md [beam]). flexb modes and stability take the shipped spatial scene, whose frame
+// take the same check; sweep calls scene::require_planar_scene, docs/scenes.md [beam]; flexb
+// accuracy takes a spatial scene, R-SPAT-7). flexb modes and stability take the shipped spatial scene, whose frame
 // turns about X, Y and Z at time.start ((6.67)-(6.69)): its planes couple, the modes are labelled
 // coupled (32 DOFs: 32 modes, or pairs of real eigenvalues where the damping overdamps one) and the stability sweep is one sweep of the coupled system
 // (U up to 0.5: a few samples of the 64 eigenvalues).
@@ -293,10 +362,6 @@ TEST(SpatialRun, PlanarOnlyAnalysesAreRefused) {
     EXPECT_TRUE(contains(r.err, option)) << r.err;
   }
   EXPECT_FALSE(fs::exists(dir / "o" / "history.csv"));
-  const FlexbRun accuracy = run_flexb({"accuracy", scene.string(), "--out", (dir / "a").string()});
-  EXPECT_EQ(accuracy.status, 2);
-  EXPECT_TRUE(contains(accuracy.err, "s.toml:")) << accuracy.err;
-  EXPECT_TRUE(contains(accuracy.err, "beam.model = \"spatial\"")) << accuracy.err;
   const FlexbRun modes = run_flexb({"modes", scene.string(), "--json"});
   EXPECT_EQ(modes.status, 0) << modes.err;
   EXPECT_EQ(json_string(modes.out, "model"), "spatial");
