@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
@@ -423,6 +424,61 @@ TEST(WorkPrecision, SpecIsCheckedAtTheBoundary) {
                   "extra_constraints[].node"));
   EXPECT_TRUE(throws_with<flexb::InvalidArgument>(
       [] { (void)wp::with_elements(tc1(0.1, {2}).model, 0); }, "n"));
+}
+
+// @req R-SPAT-7
+// A study on a system factory (the way a spatial scene is studied): the planar beam measuring
+// its tip deflection twice, under two names, gives the planar study's rows, each DOF's error
+// that row's error (the same arithmetic: exact equality), and the per-DOF CSV columns; a
+// given time scale is taken as it is. The factory's MeshSystem and the new fields are checked
+// at the boundary. 2 elements, 50 ms, one method, 64 reference steps per period.
+TEST(WorkPrecision, StudyOnAFactoryMeasuresEachDof) {
+  using flexb::testing::throws_with;
+  wp::StudySpec planar = tc1(0.05, {2});
+  planar.methods = {wp::Method::newmark_constant};
+  planar.reference_steps_per_period = 64;
+  const wp::StudyResult p = wp::run_study(planar);
+  wp::StudySpec twice = planar;
+  twice.system = [initial = planar.initial](const db::Model& m) {
+    const flexb::la::Index tip = m.free_dof(m.node_dof(m.tip_node(), 0));
+    return wp::MeshSystem{std::make_unique<flexb::dyn::BeamSystem>(m), initial(m), {tip, tip}};
+  };
+  twice.initial = nullptr;
+  twice.measured = {"a", "b"};
+  twice.time_scale = p.time_scale;
+  const wp::StudyResult t = wp::run_study(twice);
+  EXPECT_EQ(t.time_scale, p.time_scale);
+  ASSERT_EQ(t.rows.size(), 5U);
+  ASSERT_EQ(p.rows.size(), t.rows.size());
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    EXPECT_GT(t.rows[k].error, 0.0);
+    EXPECT_EQ(t.rows[k].error, p.rows[k].error) << k;
+    EXPECT_EQ(t.rows[k].time_error, p.rows[k].time_error) << k;
+    EXPECT_EQ(t.rows[k].dof_errors, (std::vector<double>{p.rows[k].error, p.rows[k].error}));
+    EXPECT_EQ(t.rows[k].dof_time_errors.size(), 2U);
+  }
+  std::ostringstream csv;
+  wp::write_csv(t, csv);
+  EXPECT_NE(csv.str().find(",error_a,time_error_a,error_b,time_error_b\n"), std::string::npos);
+  EXPECT_EQ(wp::csv_columns().size() + 4, wp::csv_columns(t.measured).size());
+
+  const auto bad = [&](auto change, const std::string& field) {
+    wp::StudySpec s = twice;
+    change(s);
+    return throws_with<flexb::InvalidArgument>([&] { (void)wp::run_study(s); }, field);
+  };
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.system = nullptr; }, "initial"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.measured = {}; }, "measured.size()"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.time_scale = -1.0; }, "time_scale"));
+  EXPECT_TRUE(bad([](wp::StudySpec& s) { s.measured = {"a"}; }, "measured DOFs"));
+  EXPECT_TRUE(bad(
+      [](wp::StudySpec& s) {
+        s.system = [](const db::Model& m) {
+          return wp::MeshSystem{std::make_unique<flexb::dyn::BeamSystem>(m),
+                                flexb::la::zeros(m.n_dofs()), {0, m.n_dofs()}};
+        };
+      },
+      "measured DOF"));
 }
 
 // @req R-ACC-1
