@@ -1,4 +1,8 @@
-flexb_module(NAME output SOURCES output.cpp progress.cpp plot.cpp USES contracts)
+flexb_module(NAME output SOURCES output.cpp shortest.cpp progress.cpp plot.cpp USES contracts)
+# {fmt} (Debian libfmt-dev) for the Dragonbox shortest digits of shortest.cpp, header-only: no
+# shared library loaded at every start (NFR-CLI-1). Its internals are the module's secret.
+find_package(fmt 9 REQUIRED)
+target_link_libraries(flexb_output PRIVATE fmt::fmt-header-only)
 
 # The plotter: tools/plot.py run by a Python 3 that has matplotlib. Prefer the interpreter CMake
 # found; fall back to Debian's /usr/bin/python3 (python3-matplotlib) when that one lacks it.

@@ -2,10 +2,13 @@
 #include "output/output.hpp"
 
 #include "contracts/contracts.hpp"
+#include "output/shortest.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -16,7 +19,13 @@
 
 namespace flexb::out {
 
-std::string format_double(const double x) { return format_value(x); }
+std::string format_double(const double x) {
+  if (!std::isfinite(x)) {
+    return format_value(x);  // "nan", "inf", "-inf"
+  }
+  std::array<char, detail::kShortestMax> buffer{};
+  return {buffer.data(), detail::write_shortest(buffer.data(), x)};
+}
 
 // ---- AtomicFile -----------------------------------------------------------------------------
 
@@ -130,34 +139,44 @@ std::vector<std::filesystem::path> clear_outputs(const std::filesystem::path& di
 
 // ---- CSV ------------------------------------------------------------------------------------
 
-void CsvCell::append(std::string& line) const {
+std::size_t CsvCell::max_length() const noexcept {
+  if (std::holds_alternative<double>(value_)) {
+    return detail::kShortestMax;
+  }
+  if (std::holds_alternative<std::int64_t>(value_)) {
+    return kCountMax;
+  }
+  return 2 * std::get<std::string_view>(value_).size() + 2;  // every char a quote, quoted
+}
+
+char* CsvCell::write_to(char* p) const {
   if (const auto* x = std::get_if<double>(&value_)) {
-    if (std::isfinite(*x)) {  // no "nan" or "inf" in a file a user parses: an empty cell
-      std::array<char, 32> buffer{};  // the shortest round-trip text, as format_double
-      const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *x);
-      line.append(buffer.data(), result.ptr);
-    }
-    return;
+    // no "nan" or "inf" in a file a user parses: an empty cell; else as format_double writes it
+    return std::isfinite(*x) ? detail::write_shortest(p, *x) : p;
   }
   if (const auto* n = std::get_if<std::int64_t>(&value_)) {
-    std::array<char, 24> buffer{};  // every digit of a count (19 and a sign at most)
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *n);
-    line.append(buffer.data(), result.ptr);
-    return;
+    return std::to_chars(p, p + kCountMax, *n).ptr;  // every digit of a count
   }
   const std::string_view s = std::get<std::string_view>(value_);
   if (s.find_first_of(",\"\r\n") == std::string_view::npos) {
-    line += s;
-    return;
+    std::memcpy(p, s.data(), s.size());
+    return p + s.size();
   }
-  line += '"';
+  *p++ = '"';
   for (const char ch : s) {
     if (ch == '"') {
-      line += '"';
+      *p++ = '"';
     }
-    line += ch;
+    *p++ = ch;
   }
-  line += '"';
+  *p++ = '"';
+  return p;
+}
+
+void CsvCell::append(std::string& line) const {
+  const std::size_t used = line.size();
+  line.resize(used + max_length());
+  line.resize(static_cast<std::size_t>(write_to(line.data() + used) - line.data()));
 }
 
 void CsvCell::write(std::ostream& out) const {
@@ -169,14 +188,29 @@ void CsvCell::write(std::ostream& out) const {
 CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string> columns)
     : out_(out), columns_(std::move(columns)) {
   require(!columns_.empty(), "CsvWriter", "columns.size()", 0.0, "at least one column");
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (i > 0) {
-      line_ += ',';
-    }
-    CsvCell(std::string_view(columns_[i])).append(line_);
+  std::vector<CsvCell> header;
+  header.reserve(columns_.size());
+  for (const std::string& c : columns_) {
+    header.emplace_back(std::string_view(c));
   }
-  line_ += '\n';
-  out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
+  write_line(header);
+}
+
+void CsvWriter::write_line(const std::span<const CsvCell> cells) {
+  std::size_t used = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::size_t need = used + 2 + cells[i].max_length();  // a comma, the cell, a newline
+    if (need > line_.size()) {  // grows to the longest row, then never again
+      line_.resize(std::max(2 * line_.size(), need));
+    }
+    char* p = line_.data() + used;
+    if (i > 0) {
+      *p++ = ',';
+    }
+    used = static_cast<std::size_t>(cells[i].write_to(p) - line_.data());
+  }
+  line_[used++] = '\n';
+  out_.write(line_.data(), static_cast<std::streamsize>(used));
 }
 
 void CsvWriter::row(const std::span<const CsvCell> cells) {
@@ -184,15 +218,7 @@ void CsvWriter::row(const std::span<const CsvCell> cells) {
     require(false, "CsvWriter::row", "cells.size()", static_cast<double>(cells.size()),
             "the number of columns, " + std::to_string(columns_.size()));
   }
-  line_.clear();  // keeps its capacity: no allocation once the longest row was formed
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (i > 0) {
-      line_ += ',';
-    }
-    cells[i].append(line_);
-  }
-  line_ += '\n';
-  out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
+  write_line(cells);
   ++rows_;
 }
 

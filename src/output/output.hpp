@@ -86,9 +86,15 @@ public:
   CsvCell(const char* s) : value_(std::string_view(s)) {}
   CsvCell(const std::string& s) : value_(std::string_view(s)) {}
   void write(std::ostream& out) const;
-  /// Appends the cell's text (as write() writes it) to line: std::to_chars into the string,
-  /// no stream formatting (CsvWriter::row, NFR-OUT-1).
+  /// Appends the cell's text (as write() writes it) to line.
   void append(std::string& line) const;
+  /// The most characters write_to writes for this cell.
+  [[nodiscard]] std::size_t max_length() const noexcept;
+  /// Writes the cell's text at p (room for max_length() chars) and returns its end: numbers
+  /// formatted in place, no stream formatting (CsvWriter::row, NFR-OUT-1).
+  char* write_to(char* p) const;
+  /// Characters of the longest count: 19 digits and a sign.
+  static constexpr std::size_t kCountMax = 20;
 
 private:
   std::variant<double, std::int64_t, std::string_view> value_;
@@ -109,7 +115,9 @@ public:
 private:
   std::ostream& out_;
   std::vector<std::string> columns_;
-  std::string line_;  // the row being formed, handed to the stream in one write
+  /// Forms the cells' line in line_ and hands it to the stream in one write.
+  void write_line(std::span<const CsvCell> cells);
+  std::string line_;  // the buffer the row is formed in (its size the room, not the row's length)
   std::size_t rows_ = 0;
 };
 

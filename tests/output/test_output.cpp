@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <charconv>
 #include <cstdint>
 #include <cmath>
 #include <cstdlib>
@@ -161,12 +162,22 @@ TEST(CsvWriter, StreamsRowsWithQuoting) {
   EXPECT_THROW(out::CsvWriter(s, {}), flexb::InvalidArgument);
 }
 
+namespace {
+/// The reference: std::to_chars's plain shortest form (libstdc++'s Ryu), which flexb wrote
+/// before its own layout of Dragonbox's digits (src/output/shortest.cpp).
+std::string to_chars_text(const double x) {
+  std::array<char, 64> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
+  return {buffer.data(), result.ptr};
+}
+}  // namespace
+
 // @req R-OUT-2 NFR-OUT-1
-// The rows formed in a buffer by std::to_chars (CsvCell::append) are byte for byte what the
-// stream formatting of each value wrote before: format_double (the shortest round-trip text)
-// of each finite value joined by ",", an empty cell for a non-finite one. 20 000 doubles: random
-// bit patterns (every exponent, subnormals, both signs) and values of the history's kind
-// (k·1e-4 s, L(t), integers, powers of ten), six to a row.
+// The rows formed in place (CsvCell::write_to, Dragonbox's digits in std::to_chars's layout)
+// are byte for byte the text std::to_chars gives each finite value, joined by ",", and an empty
+// cell for a non-finite one. 20 000 doubles: random bit patterns (every exponent, subnormals,
+// both signs) and values of the history's kind (k·1e-4 s, L(t), integers, powers of ten), six
+// to a row. Exact: both are the unique shortest round-trip digits in the same layout.
 TEST(CsvWriter, BufferedRowsAreByteForByteTheFormattedValues) {
   std::uint64_t state = 0x2545F4914F6CDD1DULL;
   const auto next_bits = [&state] {
@@ -191,12 +202,44 @@ TEST(CsvWriter, BufferedRowsAreByteForByteTheFormattedValues) {
         case 4: v[i] = static_cast<double>(static_cast<std::int64_t>(bits >> 20) - (1LL << 43)); break;
         default: v[i] = std::bit_cast<double>(bits >> (row % 3)); break;
       }
-      expected += (i > 0 ? "," : "") + (std::isfinite(v[i]) ? out::format_double(v[i]) : "");
+      expected += (i > 0 ? "," : "") + (std::isfinite(v[i]) ? to_chars_text(v[i]) : "");
     }
     w.row({v[0], v[1], v[2], v[3], v[4], v[5]});
     expected += "\n";
   }
   EXPECT_EQ(s.str(), expected);
+}
+
+// @req R-OUT-3 NFR-OUT-1
+// format_double is std::to_chars's text for every kind of double: 100 000 random bit patterns,
+// 100 000 values 10^u (u uniform in [−30, 30], both signs), the boundaries of each layout (the
+// fixed form's 0.000ddd against the scientific one, integers that the fixed form pads with
+// zeros, three-digit exponents) and the extremes. Exact: the same shortest digits, the same
+// choice of form (the shorter, fixed on a tie).
+TEST(FormatDouble, IsStdToCharsTextForEveryKindOfDouble) {
+  std::uint64_t state = 0x9E3779B97F4A7C15ULL;
+  const auto next_bits = [&state] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  std::vector<double> xs{0.0, -0.0, 4.9406564584124654e-324, 2.2250738585072014e-308,
+                         1.7976931348623157e308, 1e22, 1e23, 123456789012345678.0, 0.1, 0.3,
+                         1e-5, 1e-4, 1.5e-4, 100000.0, 10000.0, 12345.0, 1234567.0,
+                         9007199254740993.0, 1e100, 1e-100, 0.001, 0.0012345678901234567};
+  for (int i = 0; i < 100000; ++i) {
+    xs.push_back(std::bit_cast<double>(next_bits()));
+    const double u = static_cast<double>(next_bits() >> 11) * 0x1p-53 * 60.0 - 30.0;
+    xs.push_back((i % 2 == 0 ? 1.0 : -1.0) * std::pow(10.0, u));
+  }
+  int differ = 0;
+  for (const double x : xs) {
+    if (std::isfinite(x) && out::format_double(x) != to_chars_text(x) && ++differ <= 10) {
+      ADD_FAILURE() << to_chars_text(x) << " written as " << out::format_double(x);
+    }
+  }
+  EXPECT_EQ(differ, 0);
 }
 
 // @req R-OUT-3
