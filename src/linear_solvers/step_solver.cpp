@@ -15,6 +15,7 @@
 #include "linear_solvers/linear_solvers.hpp"
 
 #include "contracts/contracts.hpp"
+#include "linear_solvers/band_lu.hpp"
 #include "linear_solvers/equilibrate.hpp"
 
 #include <Eigen/LU>
@@ -144,6 +145,23 @@ constexpr std::array<SmallSolve, sizeof...(N)> solve_table(std::integer_sequence
 constexpr auto kSmallLu = lu_table(std::make_integer_sequence<Index, kStepSmallDense>{});
 constexpr auto kSmallSolve = solve_table(std::make_integer_sequence<Index, kStepSmallDense>{});
 
+/// The fixed-band kernels (band_lu.hpp) for kl = ku = 1 … kFixedBands: the bands of the
+/// planar beam (3), of the spatial one (7) and of the nested beams; other bands go to LAPACK.
+constexpr Index kFixedBands = 8;
+using BandLu = Index (*)(Index, double*, Index*);
+using BandSolve = void (*)(Index, const double*, const Index*, double*);
+template <Index... K>
+constexpr std::array<BandLu, sizeof...(K)> band_lu_table(std::integer_sequence<Index, K...> /*k*/) {
+  return {&detail::band_lu<K + 1, K + 1>...};
+}
+template <Index... K>
+constexpr std::array<BandSolve, sizeof...(K)> band_solve_table(
+    std::integer_sequence<Index, K...> /*k*/) {
+  return {&detail::band_solve<K + 1, K + 1>...};
+}
+constexpr auto kBandLu = band_lu_table(std::make_integer_sequence<Index, kFixedBands>{});
+constexpr auto kBandSolve = band_solve_table(std::make_integer_sequence<Index, kFixedBands>{});
+
 }  // namespace
 
 struct StepSolver::Impl {
@@ -158,8 +176,11 @@ struct StepSolver::Impl {
   Eigen::PartialPivLU<Matrix> lu;   // dense
   std::vector<double> band;         // banded: AB, (2kl + ku + 1) × n
   std::vector<lapack_int> band_piv; // banded: ipiv (1-based, LAPACK's)
+  std::vector<Index> fixed_piv;     // banded, fixed kernel: the row interchanges (0-based)
+  bool fixed_band = false;          // banded: factorised by the fixed-band kernel
   bool band_singular = false;       // banded: gbtrf returned info > 0 (an exactly zero u_ii)
   bool equilibrated = false;        // the factors are of R A C (file comment)
+  bool pivots_ok = false;           // pivots_pass() of the factors kept
   Eigen::VectorXi er;               // R = diag(2^er)
   Eigen::VectorXi ec;               // C = diag(2^ec)
   Matrix scaled;                    // R A C
@@ -188,6 +209,12 @@ void StepSolver::Impl::factor_banded(const Matrix& a) {
       band[static_cast<std::size_t>(kl + ku + i - j + j * ld)] = a(i, j);
     }
   }
+  fixed_band = kl == ku && kl >= 1 && kl <= kFixedBands;
+  if (fixed_band) {  // LAPACK's operations without a call per column (band_lu.hpp)
+    band_singular =
+        kBandLu[static_cast<std::size_t>(kl - 1)](n, band.data(), fixed_piv.data()) > 0;
+    return;
+  }
   const auto ni = static_cast<lapack_int>(n);
   const lapack_int info = LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, ni, ni,
                                               static_cast<lapack_int>(kl),
@@ -202,6 +229,7 @@ StepSolver::StepSolver(const Index n, const BandRule rule) : impl_(std::make_uni
   impl_->n = n;
   impl_->rule = rule;
   impl_->band_piv.resize(static_cast<std::size_t>(n));
+  impl_->fixed_piv.resize(static_cast<std::size_t>(n));
   if (n <= kStepSmallDense) {
     impl_->dense = Matrix::Zero(n, n);
     impl_->small_piv.resize(static_cast<std::size_t>(n));
@@ -283,7 +311,8 @@ void StepSolver::factor(const Matrix& a, const Index kl, const Index ku) {
 void StepSolver::Impl::factor_equilibrated_if_needed(const Matrix& a) {
   equilibrated = false;
   factor_with(a);
-  if (pivots_pass()) {
+  pivots_ok = pivots_pass();
+  if (pivots_ok) {
     return;
   }
   detail::equilibration_exponents(a, er, ec);
@@ -291,10 +320,11 @@ void StepSolver::Impl::factor_equilibrated_if_needed(const Matrix& a) {
   l1_norm = scaled.cwiseAbs().colwise().sum().maxCoeff();
   equilibrated = true;
   factor_with(scaled);
+  pivots_ok = pivots_pass();
 }
 
 Status StepSolver::pivot_status() const {
-  return impl_->pivots_pass() ? Status::success : Status::numerical_issue;
+  return impl_->pivots_ok ? Status::success : Status::numerical_issue;
 }
 
 bool StepSolver::Impl::pivots_pass() const {
@@ -338,6 +368,11 @@ void StepSolver::solve(const Vector& b, Vector& x) const {
       x = m.lu.solve(x);  // (alias-safe: P b into x, then the triangular solves in place)
       break;
     case StepStorage::banded: {
+      if (m.fixed_band) {
+        kBandSolve[static_cast<std::size_t>(m.kl - 1)](m.n, m.band.data(), m.fixed_piv.data(),
+                                                       x.data());
+        break;
+      }
       const auto ni = static_cast<lapack_int>(m.n);
       [[maybe_unused]] const lapack_int info = LAPACKE_dgbtrs_work(
           LAPACK_COL_MAJOR, 'N', ni, static_cast<lapack_int>(m.kl), static_cast<lapack_int>(m.ku),

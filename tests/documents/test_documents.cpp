@@ -486,7 +486,7 @@ TEST(Portability, DependenciesAreDebianPackagesOnly) {
       {"Python3", "python3"},          {"GTest", "libgtest-dev"},
       {"benchmark", "libbenchmark-dev"}, {"Threads", "build-essential"},
       {"TBB", "libtbb-dev"},           {"MPI", "libopenmpi-dev"},
-      {"SUNDIALS", "libsundials-dev"}};
+      {"SUNDIALS", "libsundials-dev"}, {"fmt", "libfmt-dev"}};
   const std::string setup = read(kSource / "tools" / "setup");
   EXPECT_TRUE(contains(setup, "apt-get install"));
   for (const char* fetch : {"pip install", "pip3 install", "curl ", "wget ", "git clone"}) {

@@ -1,1 +1,2 @@
-flexb_test(NAME test_linear_solvers SOURCES test_linear_solvers.cpp USES linear_solvers)
+flexb_test(NAME test_linear_solvers SOURCES test_linear_solvers.cpp test_band_lu.cpp
+           USES linear_solvers)
