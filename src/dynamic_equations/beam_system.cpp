@@ -301,7 +301,13 @@ ModalResult natural_frequency_values(const db::Model& model, const double L) {
   return from_eigenvalues(eig.status, eig.eigenvalues);
 }
 
-BeamSystem::BeamSystem(db::Model model) : model_(std::move(model)) {
+BeamSystem::BeamSystem(db::Model model) : BeamSystem(std::move(model), DistributedLoad{}) {}
+
+BeamSystem::BeamSystem(db::Model model, DistributedLoad load)
+    : model_(std::move(model)), load_(std::move(load)) {
+  require(!load_.present() || model_.regions().size() == 1, "BeamSystem", "regions",
+          static_cast<double>(model_.regions().size()),
+          "1 (a distributed load acts on the beam from the rigid wall)");
   free_dofs_.reserve(static_cast<std::size_t>(model_.n_elements()));
   all_dofs_.reserve(static_cast<std::size_t>(model_.n_elements()));
   for (const db::Element& el : model_.elements()) {
@@ -349,6 +355,9 @@ FormResult BeamSystem::matrices(const double t, SystemMatrices& out) const {
   }
   if (has_load_vector(model_)) {
     add_load_vector(model_, t, state, out.F);  // Sec. 4.3: loads and fields, when present
+  }
+  if (load_.present()) {
+    add_distributed_load(model_, load_, t, state, out.F);  // the caller's, when given
   }
   return {};
 }

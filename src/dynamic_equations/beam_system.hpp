@@ -5,6 +5,7 @@
 //
 //   M Ÿ + C_eq Ẏ + K_eq Y = F,   C_eq = Ṁ + C2 − C2ᵀ (+ C_p),   K_eq = K + Ċ2 − K1 − K2,
 //   F = the transverse loads and field of the model (loads.hpp), formed only when present,
+//   and a caller's distributed and tip load (DistributedLoad), only when one is given,
 //   plus, with a prescribed rotation about Z (Ch. 6), R_eq = Σ r_eq (6.59), and K_eq gains
 //   Σ (k5 − k3) (elem::planar_rotation_terms): only for the rotation effect.
 // Only the terms of the model's effects are formed: K2 only for the axial_load effect where
@@ -13,6 +14,7 @@
 #pragma once
 
 #include "data_base/data_base.hpp"
+#include "dynamic_equations/loads.hpp"
 #include "dynamic_equations/system.hpp"
 #include "linear_algebra/linear_algebra.hpp"
 #include "linear_solvers/linear_solvers.hpp"
@@ -72,6 +74,10 @@ struct ModalResult {
 class BeamSystem final : public SecondOrderSystem {
 public:
   explicit BeamSystem(db::Model model);
+  /// The same beam with a caller's distributed and tip load (loads.hpp), added to F by
+  /// matrices(t) only (the frozen-instant assemble() leaves F as without it); an empty load
+  /// costs nothing. Pre: load.present() only for a model of one region (InvalidArgument).
+  BeamSystem(db::Model model, DistributedLoad load);
 
   [[nodiscard]] const db::Model& model() const noexcept { return model_; }
   /// Free DOFs (constrained removed).
@@ -110,6 +116,7 @@ private:
     return constrained ? free_dofs_ : all_dofs_;
   }
   db::Model model_;
+  DistributedLoad load_;                             // the caller's load; empty: none
   std::vector<std::array<la::Index, 4>> free_dofs_;  // per element, −1 = constrained
   std::vector<std::array<la::Index, 4>> all_dofs_;   // per element, over every DOF
   la::Index bandwidth_ = 0;                          // max |i − j| over each element's free DOFs

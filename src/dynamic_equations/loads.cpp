@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 
 namespace flexb::dyn {
 
@@ -36,7 +37,57 @@ void add_field(const db::Model& model, const db::AxialState& s, la::Vector& F) {
   }
 }
 
+/// ∫₀^l Nᵀ f(t, X0 + x) dx of one element by 4-point Gauss–Legendre (Abramowitz & Stegun
+/// 25.4.30: nodes ±√((3 ∓ 2√(6/5))/7), weights (18 ± √30)/36 on [−1, 1]).
+std::array<double, 4> consistent_load(const std::function<double(double, double)>& f,
+                                      const double t, const double X0, const double l) {
+  const double r = 2.0 * std::sqrt(6.0 / 5.0);
+  const double inner = std::sqrt((3.0 - r) / 7.0);
+  const double outer = std::sqrt((3.0 + r) / 7.0);
+  const double w_inner = (18.0 + std::sqrt(30.0)) / 36.0;
+  const double w_outer = (18.0 - std::sqrt(30.0)) / 36.0;
+  const std::array<double, 4> nodes{-outer, -inner, inner, outer};
+  const std::array<double, 4> weights{w_outer, w_inner, w_inner, w_outer};
+  std::array<double, 4> out{0.0, 0.0, 0.0, 0.0};
+  for (std::size_t g = 0; g < 4; ++g) {
+    const double xi = 0.5 * (1.0 + nodes[g]);  // x / l
+    const double q = f(t, X0 + xi * l) * weights[g] * 0.5 * l;
+    const double xi2 = xi * xi;
+    const double xi3 = xi2 * xi;
+    out[0] += q * (1.0 - 3.0 * xi2 + 2.0 * xi3);  // the Hermite cubics (3.16)
+    out[1] += q * l * (xi - 2.0 * xi2 + xi3);
+    out[2] += q * (3.0 * xi2 - 2.0 * xi3);
+    out[3] += q * l * (xi3 - xi2);
+  }
+  return out;
+}
+
 }  // namespace
+
+void add_distributed_load(const db::Model& model, const DistributedLoad& load, const double t,
+                          const db::AxialState& s, la::Vector& F) {
+  require(F.size() == model.n_dofs(), "add_distributed_load", "F.size()",
+          static_cast<double>(F.size()), "n_dofs() of the model");
+  require(model.regions().size() == 1, "add_distributed_load", "regions",
+          static_cast<double>(model.regions().size()), "1 (the beam from the rigid wall)");
+  if (load.per_length) {
+    for (int e = 0; e < model.n_elements(); ++e) {
+      const elem::ElementKinematics kin = model.kinematics(e, s);
+      require(std::isfinite(kin.l) && kin.l > 0.0, "add_distributed_load", "l", kin.l,
+              "a finite element length > 0 m");
+      const std::array<double, 4> f = consistent_load(load.per_length, t, s.L - kin.d, kin.l);
+      const db::Element& el = model.elements()[static_cast<std::size_t>(e)];
+      for (std::size_t j = 0; j < 4; ++j) {
+        add_at(model, el.dofs[j], f[j], F);
+      }
+    }
+  }
+  if (load.tip) {
+    const TipLoad p = load.tip(t);
+    add_at(model, model.node_dof(model.tip_node(), 0), p.force, F);
+    add_at(model, model.node_dof(model.tip_node(), 1), p.moment, F);
+  }
+}
 
 bool has_load_vector(const db::Model& model) noexcept {
   return model.effects().transverse_loads || model.effects().transverse_field;

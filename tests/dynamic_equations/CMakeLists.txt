@@ -5,7 +5,7 @@ flexb_test(NAME test_assembly_allocations SOURCES test_assembly_allocations.cpp
                 ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
            USES dynamic_equations data_base)
 flexb_test(NAME test_nested SOURCES test_nested.cpp USES dynamic_equations data_base)
-flexb_test(NAME test_loads SOURCES test_loads.cpp
+flexb_test(NAME test_loads SOURCES test_loads.cpp test_distributed_load.cpp
            USES dynamic_equations data_base time_integration kinematic_parameters linear_solvers)
 flexb_test(NAME test_rotation SOURCES test_rotation.cpp
            USES dynamic_equations data_base coordinate_transformation kinematic_parameters
