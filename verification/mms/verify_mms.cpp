@@ -53,11 +53,11 @@ std::array<ManufacturedSolution, 2> mms_cases(const Cause cause) {
 }
 
 /// The space study of one cause: 2, 4, 8, 16 elements, Radau IIA at Δt = 6.25 ms, whose time
-/// error on the 16-element beam (2.6e-12 m, against a 1.6 ms run) is 0.4 % of the spatial
+/// error on the 16-element beam (2.6e-12 m, against a 0.1 ms run) is 0.4 % of the spatial
 /// error (6e-10 m): it moves the observed order by 0.006.
 void check_space_order(const Cause cause) {
   constexpr double kDt = 0.00625;
-  // The band ±0.3 around 4: the observed orders of the two finest refinements are 4.04–4.21
+  // The band ±0.3 around 4: the observed orders of the two finest refinements are 4.05–4.22
   // (pre-asymptotic terms O(h⁵) still visible at 4 → 8); the 16-element error at most 2e-9 m,
   // 3× the largest measured (6.8e-10 m), so that an error constant far too large fails.
   constexpr double kBand = 0.3;
