@@ -31,7 +31,7 @@ using flexb::integ::Method;
 using flexb::mms::ManufacturedSolution;
 using flexb::testing::observed_order;
 
-/// The four cases: L(t) extending and retracting, each with the cause given.
+/// The two profiles, extending and retracting, with the cause given (both causes: four cases).
 std::array<ManufacturedSolution, 2> mms_cases(const Cause cause) {
   return {ManufacturedSolution(flexb::mms::extending(), cause, flexb::mms::kRhoA,
                                flexb::mms::kEI),
@@ -58,7 +58,8 @@ std::array<ManufacturedSolution, 2> mms_cases(const Cause cause) {
 void check_space_order(const Cause cause) {
   constexpr double kDt = 0.00625;
   // The band ±0.3 around 4: the observed orders of the two finest refinements are 4.05–4.22
-  // (pre-asymptotic terms O(h⁵) still visible at 4 → 8); the 16-element error at most 2e-9 m,
+  // (pre-asymptotic terms O(h⁵) still visible at 4 → 8; 2 → 4, 4.51–4.65, is not asserted:
+  // reported in docs/verification-mms.md); the 16-element error at most 2e-9 m,
   // 3× the largest measured (6.8e-10 m), so that an error constant far too large fails.
   constexpr double kBand = 0.3;
   constexpr double kFineBound = 2e-9;
