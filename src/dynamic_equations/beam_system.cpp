@@ -305,9 +305,9 @@ BeamSystem::BeamSystem(db::Model model) : BeamSystem(std::move(model), Distribut
 
 BeamSystem::BeamSystem(db::Model model, DistributedLoad load)
     : model_(std::move(model)), load_(std::move(load)) {
-  require(!load_.present() || model_.regions().size() == 1, "BeamSystem", "regions",
+  require(!load_.present() || accepts_distributed_load(model_), "BeamSystem", "regions",
           static_cast<double>(model_.regions().size()),
-          "1 (a distributed load acts on the beam from the rigid wall)");
+          "1, the beam of equal elements from the rigid wall (a distributed load acts on it)");
   free_dofs_.reserve(static_cast<std::size_t>(model_.n_elements()));
   all_dofs_.reserve(static_cast<std::size_t>(model_.n_elements()));
   for (const db::Element& el : model_.elements()) {

@@ -76,7 +76,8 @@ public:
   explicit BeamSystem(db::Model model);
   /// The same beam with a caller's distributed and tip load (loads.hpp), added to F by
   /// matrices(t) only (the frozen-instant assemble() leaves F as without it); an empty load
-  /// costs nothing. Pre: load.present() only for a model of one region (InvalidArgument).
+  /// costs nothing. Pre: load.present() only when accepts_distributed_load(model)
+  /// (InvalidArgument).
   BeamSystem(db::Model model, DistributedLoad load);
 
   [[nodiscard]] const db::Model& model() const noexcept { return model_; }

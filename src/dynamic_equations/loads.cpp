@@ -64,12 +64,23 @@ std::array<double, 4> consistent_load(const std::function<double(double, double)
 
 }  // namespace
 
+bool accepts_distributed_load(const db::Model& model) noexcept {
+  if (model.regions().size() != 1) {
+    return false;
+  }
+  const db::RegionSpec& r = model.regions().front();
+  constexpr double kRounding = 1e-12;  // (1/n)·n is 1 only to rounding (n = 49: 1 − 2⁻⁵³)
+  return r.length_offset == 0.0 && std::abs(r.length_per_L * r.n_elements - 1.0) <= kRounding &&
+         r.distance_offset == 0.0 && r.distance_per_L == 1.0 && r.material_speed == 0.0;
+}
+
 void add_distributed_load(const db::Model& model, const DistributedLoad& load, const double t,
                           const db::AxialState& s, la::Vector& F) {
   require(F.size() == model.n_dofs(), "add_distributed_load", "F.size()",
           static_cast<double>(F.size()), "n_dofs() of the model");
-  require(model.regions().size() == 1, "add_distributed_load", "regions",
-          static_cast<double>(model.regions().size()), "1 (the beam from the rigid wall)");
+  require(accepts_distributed_load(model), "add_distributed_load", "regions",
+          static_cast<double>(model.regions().size()),
+          "1, the beam of equal elements from the rigid wall");
   if (load.per_length) {
     for (int e = 0; e < model.n_elements(); ++e) {
       const elem::ElementKinematics kin = model.kinematics(e, s);

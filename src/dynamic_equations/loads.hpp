@@ -40,10 +40,15 @@ struct DistributedLoad {
   }
 };
 
+/// True when a distributed load can act on model: it has one region, the moving beam of n
+/// equal elements from the rigid wall (l = L/n, d_i = L − (i − 1) l, no material speed), so
+/// that X = L − d_i + x runs over 0 ≤ X ≤ L(t).
+[[nodiscard]] bool accepts_distributed_load(const db::Model& model) noexcept;
+
 /// Adds load's consistent load vector at t (s) and axial state s (L(t)) to F (header comment).
 /// A tip force or moment on a constrained DOF (a tip support) is dropped. Pre: F.size() ==
-/// model.n_dofs(); the model has one region (the beam from the rigid wall, X = L − d + x); the
-/// element lengths at s > 0 (InvalidArgument).
+/// model.n_dofs(); accepts_distributed_load(model); the element lengths at s > 0
+/// (InvalidArgument).
 void add_distributed_load(const db::Model& model, const DistributedLoad& load, double t,
                           const db::AxialState& s, la::Vector& F);
 

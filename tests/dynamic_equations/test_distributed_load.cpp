@@ -105,7 +105,8 @@ TEST(DistributedLoad, TipForceAndMomentGiveBeamTheoryDeflection) {
 
 // Absent, the hook forms nothing: an empty DistributedLoad gives M, C, K, F bit for bit equal to
 // the system without one (no cost, no change); a load is refused on a nested model (X from the
-// wall is defined for the one-region beam) and add_distributed_load checks F's size.
+// wall is defined for the one-region beam from the wall, accepts_distributed_load) and
+// add_distributed_load checks F's size.
 // @req R-ASSY-10
 TEST(DistributedLoad, AbsentFormsNothingAndPreconditionsHold) {
   flexb::db::ModelSpec s = flexb::db::protruding_beam_spec(3, kBeamRhoA, kBeamEI);
@@ -139,6 +140,14 @@ TEST(DistributedLoad, AbsentFormsNothingAndPreconditionsHold) {
   EXPECT_THROW(flexb::dyn::BeamSystem(two_regions, {[](double, double) { return 1.0; }, {}}),
                flexb::InvalidArgument);
   EXPECT_NO_THROW(flexb::dyn::BeamSystem(two_regions, flexb::dyn::DistributedLoad{}));
+  EXPECT_TRUE(flexb::dyn::accepts_distributed_load(model));
+  // 49 elements: (1/49)·49 is 1 − 2⁻⁵³ in floating point, still the beam from the wall.
+  EXPECT_TRUE(flexb::dyn::accepts_distributed_load(
+      flexb::db::Model(flexb::db::protruding_beam_spec(49, kBeamRhoA, kBeamEI))));
+  EXPECT_FALSE(flexb::dyn::accepts_distributed_load(two_regions));
+  flexb::db::ModelSpec offset = s;  // one region, but its left end is not at the wall
+  offset.regions[0].distance_offset = 0.1;
+  EXPECT_FALSE(flexb::dyn::accepts_distributed_load(flexb::db::Model(offset)));
   flexb::la::Vector wrong = flexb::la::Vector::Zero(model.n_dofs() + 1);
   EXPECT_THROW(flexb::dyn::add_distributed_load(model, {[](double, double) { return 1.0; }, {}},
                                                 0.0, {1.0, 0.0, 0.0}, wrong),
