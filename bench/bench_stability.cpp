@@ -1,4 +1,4 @@
-// Benchmarks of the stability analysis (speed targets NFR-STAB-1, NFR-STAB-2).
+// Benchmarks of the stability analysis (speed targets NFR-STAB-1, NFR-STAB-2, NFR-STAB-3).
 // Run: build/release/bench/bench_stability --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "data_base/data_base.hpp"
 #include "dynamic_equations/beam_system.hpp"
@@ -18,10 +18,10 @@ flexb::stab::FrozenFamily family(const int n) {
                                           kEI);
 }
 
-// One frozen eigen-analysis of the ten-element beam: M, C_eq, K_eq at U = 5, D (5.4), balanced,
-// and its 40 eigenvalues. Target ≤ 300 µs.
-void BM_FrozenEigenAnalysis10(benchmark::State& state) {
-  const flexb::stab::FrozenFamily f = family(10);
+// One frozen eigen-analysis of the n-element beam: M, C_eq, K_eq at U = 5, D (5.4), balanced,
+// and its 4n eigenvalues.
+void frozen_eigen_analysis(benchmark::State& state, const int n) {
+  const flexb::stab::FrozenFamily f = family(n);
   flexb::dyn::SystemMatrices s;
   double U = 5.0;
   for (auto _ : state) {
@@ -32,11 +32,15 @@ void BM_FrozenEigenAnalysis10(benchmark::State& state) {
   }
 }
 
+// The ten-element beam (D is 40 × 40). Target ≤ 300 µs.
+void BM_FrozenEigenAnalysis10(benchmark::State& state) { frozen_eigen_analysis(state, 10); }
+
 // Every critical value of Table 5.1 for 2, 4 and 10 elements: three full tracked sweeps with
 // every value root-found. Target ≤ 0.5 s in all.
 void BM_Table5_1AllCriticalValues(benchmark::State& state) {
   const std::vector<std::pair<int, double>> cases{{2, 33.0}, {4, 36.0}, {10, 37.0}};
   std::vector<flexb::stab::FrozenFamily> families;
+  families.reserve(cases.size());
   for (const auto& c : cases) {
     families.push_back(family(c.first));
   }
@@ -52,9 +56,39 @@ void BM_Table5_1AllCriticalValues(benchmark::State& state) {
   }
 }
 
+// The forty-element beam (D is 160 × 160): the unit of cost of the sweep below.
+void BM_FrozenEigenAnalysis40(benchmark::State& state) { frozen_eigen_analysis(state, 40); }
+
+// What `flexb stability` does with Table 5.1's scene at 40 elements: the tracked sweep of U from 0
+// to 37 with the command's step (0.25) and modes (3), every critical value root-found to 1e-12,
+// and the static values (det K_eq on 20 samples per unit of U). Counters: the eigen-analyses of
+// D the sweep made and the critical values found (12), independent of the machine's load.
+void BM_Table5_1Sweep40(benchmark::State& state) {
+  const flexb::stab::FrozenFamily f = family(40);
+  long solves = 0;
+  std::size_t found = 0;
+  for (auto _ : state) {
+    flexb::stab::SweepOptions o;
+    o.U_end = 37.0;
+    o.step = 0.25;
+    o.tolerance = 1e-12;
+    const flexb::stab::StabilityResult r = flexb::stab::analyse(f, o);
+    const std::vector<double> statics = flexb::stab::static_critical_values(f, 0.0, 37.0, 740, 1e-12);
+    solves = r.eigen_solves;
+    found = r.critical.size() + statics.size();
+    benchmark::DoNotOptimize(found);
+  }
+  state.counters["eigen_solves"] = static_cast<double>(solves);
+  state.counters["values"] = static_cast<double>(found);
+}
+
 }  // namespace
 
 // @req NFR-STAB-1
 BENCHMARK(BM_FrozenEigenAnalysis10)->Unit(benchmark::kMicrosecond);
 // @req NFR-STAB-2
 BENCHMARK(BM_Table5_1AllCriticalValues)->Unit(benchmark::kMillisecond);
+// @req NFR-STAB-3
+BENCHMARK(BM_FrozenEigenAnalysis40)->Unit(benchmark::kMillisecond);
+// @req NFR-STAB-3
+BENCHMARK(BM_Table5_1Sweep40)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -138,6 +138,7 @@ public:
   /// The spectrum at U (status failure: message filled).
   bool spectrum(const double U, la::ComplexVector& out, double& noise) {
     family_(U, sys_);
+    ++eigen_solves_;
     const la::Status status = spectrum_of(sys_, d_, out);
     if (status != la::Status::success) {
       fail(U, status == la::Status::numerical_issue ? "the mass matrix M is singular"
@@ -157,6 +158,8 @@ public:
   }
 
   [[nodiscard]] const std::string& message() const { return message_; }
+  /// Eigen-analyses of D made so far.
+  [[nodiscard]] long eigen_solves() const { return eigen_solves_; }
 
 private:
   void fail(const double U, const char* what) {
@@ -170,6 +173,7 @@ private:
   la::Matrix d_;
   la::Vector scale_;
   std::string message_;
+  long eigen_solves_ = 0;
 };
 
 /// Root of f on [a, b] with f(a), f(b) of opposite signs (toms748, Boost.Math).
@@ -328,19 +332,27 @@ std::vector<la::Index> greedy_assignment(const la::ComplexVector& predicted,
   }
 }
 
+/// A match of a checked label p that is not clear: the label q that took the raw value nearest
+/// to p's prediction after p's own match (its competitor; −1 when no label took it).
+struct Ambiguity {
+  la::Index p = -1;
+  la::Index q = -1;
+};
+
 /// Matching of predicted values to new raw eigenvalues: greedy by ascending distance (the
-/// closest pair first, then the closest of the rest, …). Returns the new values in label order
-/// and whether every match was unambiguous. When every predicted value has its own nearest raw
+/// closest pair first, then the closest of the rest, …). Writes the new values in label order
+/// into out and returns the checked labels whose match was ambiguous. When every predicted value has its own nearest raw
 /// value (the usual case along a sweep), that is what the greedy matching assigns — a pair
 /// (p, r) with r nearest to p comes before every other pair of p, and no other p′ can take r
 /// first, since p′'s own nearest pair comes before (p′, r) — so the O(n² log n) sort runs only
 /// where two predicted values share a nearest one.
-bool match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
-           const double ambiguity, const double abs_tol, const la::Index n_checked,
-           la::ComplexVector& out) {
+std::vector<Ambiguity> match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
+                             const double ambiguity, const double abs_tol,
+                             const la::Index n_checked, la::ComplexVector& out) {
   const la::Index n2 = raw.size();
   const auto none = static_cast<la::Index>(-1);
   std::vector<la::Index> best(static_cast<std::size_t>(n2), none);
+  std::vector<la::Index> second(static_cast<std::size_t>(n2), none);
   std::vector<double> d_best(static_cast<std::size_t>(n2), std::numeric_limits<double>::infinity());
   std::vector<double> d_next(static_cast<std::size_t>(n2), std::numeric_limits<double>::infinity());
   std::vector<bool> taken(static_cast<std::size_t>(n2), false);
@@ -351,10 +363,12 @@ bool match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
       const double d = std::norm(predicted(p) - raw(r));
       if (d < d_best[i]) {
         d_next[i] = d_best[i];
+        second[i] = best[i];
         d_best[i] = d;
         best[i] = r;
       } else if (d < d_next[i]) {
         d_next[i] = d;
+        second[i] = r;
       }
     }
     if (best[i] == none || taken[static_cast<std::size_t>(best[i])]) {
@@ -370,20 +384,25 @@ bool match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
     bound = std::isfinite(d) ? std::max(bound, d) : bound;
   }
   const std::vector<la::Index> of_p = distinct ? best : greedy_assignment(predicted, raw, bound);
-  bool clear = true;
+  std::vector<la::Index> label_of_raw(static_cast<std::size_t>(n2), none);
   out.resize(n2);
   for (la::Index p = 0; p < n2; ++p) {
+    out(p) = raw(of_p[static_cast<std::size_t>(p)]);
+    label_of_raw[static_cast<std::size_t>(of_p[static_cast<std::size_t>(p)])] = p;
+  }
+  std::vector<Ambiguity> unclear;
+  for (la::Index p = 0; p < n_checked; ++p) {
     const auto i = static_cast<std::size_t>(p);
     const la::Index r = of_p[i];
-    out(p) = raw(r);
     // The distance to the match and to the nearest other raw value.
     const double d1 = r == best[i] ? d_best[i] : std::abs(predicted(p) - raw(r));
     const double d2 = r == best[i] ? d_next[i] : d_best[i];
-    if (p < n_checked && d1 > abs_tol && d1 > ambiguity * d2) {
-      clear = false;
+    if (d1 > abs_tol && d1 > ambiguity * d2) {
+      const la::Index rival = r == best[i] ? second[i] : best[i];
+      unclear.push_back({p, rival == none ? none : label_of_raw[static_cast<std::size_t>(rival)]});
     }
   }
-  return clear;
+  return unclear;
 }
 
 /// Conjugate partner of each label at one point (−1 for a real eigenvalue): for each label in
@@ -455,6 +474,24 @@ la::Complex lerp(const la::Complex a, const la::Complex b, const double s) {
   return a + (b - a) * s;
 }
 
+/// Whether branches j and k collide on the imaginary axis between the spectra a and b (label
+/// order): both on it at one end, σ + iω and −σ + iω (the upper half of a Hamiltonian
+/// quadruple, or its mirror) at the other.
+bool imaginary_axis_collision(const la::ComplexVector& a, const la::ComplexVector& b,
+                              const la::Index j, const la::Index k, const double noise) {
+  const auto both_on_axis = [&](const la::ComplexVector& p) {
+    return on_imaginary_axis(p(j), noise) && on_imaginary_axis(p(k), noise);
+  };
+  const auto symmetric_off_axis = [&](const la::ComplexVector& p) {
+    const double size = std::abs(p(j).real() - p(k).real());
+    const double slack = kAxisTol * std::abs(p(j));
+    return !on_imaginary_axis(p(j), noise) &&
+           std::abs(p(j).real() + p(k).real()) <= std::max(slack, 1e-6 * size) &&
+           std::abs(p(j).imag() - p(k).imag()) <= std::max(slack, 1e-6 * size);
+  };
+  return (both_on_axis(a) && symmetric_off_axis(b)) || (both_on_axis(b) && symmetric_off_axis(a));
+}
+
 std::string label_of(const EventType type, const int a, const int b, const Labelling labelling) {
   const auto mode = [](const int label) { return (label + 1) / 2; };
   std::ostringstream s;
@@ -521,9 +558,9 @@ public:
         return false;
       }
       const la::ComplexVector predicted = predict(next.U);
-      const bool clear =
+      const std::vector<Ambiguity> unclear =
           match(predicted, raw, options_.ambiguity, 4.0 * next.noise, n_tracked_, next.lam);
-      if (clear || h <= options_.min_step) {
+      if (within_coalescing_pairs(unclear, cur, next) || h <= options_.min_step) {
         accepted = true;
       } else {
         h = std::max(0.5 * h, options_.min_step);
@@ -553,14 +590,47 @@ private:
     const Point& b = points_[points_.size() - 2];
     const double s = (U - a.U) / (a.U - b.U);
     la::ComplexVector p = a.lam + (a.lam - b.lam) * s;
-    // A real eigenvalue predicted as real stays on the axis (the matching compares with exact
-    // reals of the real Schur form).
     for (la::Index j = 0; j < p.size(); ++j) {
-      if (a.lam(j).imag() == 0.0 && b.lam(j).imag() == 0.0) {
+      const bool real_a = a.lam(j).imag() == 0.0;
+      const bool real_b = b.lam(j).imag() == 0.0;
+      if (real_a && real_b) {
+        // A real eigenvalue predicted as real stays on the axis (the matching compares with
+        // exact reals of the real Schur form).
         p(j) = la::Complex(p(j).real(), 0.0);
+      } else if (real_a != real_b) {
+        // The last step crossed a coalescence, a square-root branch point (λ ≈ λc ± c√(U − Uc)):
+        // a line through the two sides predicts neither, the last value is nearer.
+        p(j) = a.lam(j);
       }
     }
     return p;
+  }
+
+  /// Whether every ambiguous match is one inside a pair coalescing in this step — labels p, q
+  /// a conjugate pair at one end and two real values at the other (Sec. 5.2.1), or colliding
+  /// on the imaginary axis (σ ± iω on one side). Which of the two takes which value is then no
+  /// question of continuity (the two meet at the coalescence): relabel_splits() numbers a
+  /// split pair and the locator finds the event from either assignment (its indicator
+  /// Re (λp − λq)² and its label U_{min,max} are symmetric in p, q), so the step is accepted;
+  /// any other ambiguity halves it.
+  [[nodiscard]] static bool within_coalescing_pairs(const std::vector<Ambiguity>& unclear,
+                                                    const Point& cur, const Point& next) {
+    if (unclear.empty()) {
+      return true;
+    }
+    const std::vector<int> pc = conjugate_partners(cur.lam);
+    const std::vector<int> pn = conjugate_partners(next.lam);
+    const double noise = std::max(cur.noise, next.noise);
+    return std::all_of(unclear.begin(), unclear.end(), [&](const Ambiguity& u) {
+      if (u.q < 0) {
+        return false;
+      }
+      const auto p = static_cast<std::size_t>(u.p);
+      const auto q = static_cast<std::size_t>(u.q);
+      const bool splits = pc[p] == static_cast<int>(u.q) && pn[p] < 0 && pn[q] < 0;
+      const bool merges = pn[p] == static_cast<int>(u.q) && pc[p] < 0 && pc[q] < 0;
+      return splits || merges || imaginary_axis_collision(cur.lam, next.lam, u.p, u.q, noise);
+    });
   }
 
   // Where a complex pair has split into two reals, the one nearer zero takes the smaller label;
@@ -630,7 +700,9 @@ public:
         const int k = pc[uj];
         if (k > static_cast<int>(j) && k < n_tracked && pr[uj] < 0 &&
             pr[static_cast<std::size_t>(k)] < 0) {
+          const std::size_t found = events_.size();
           ok = ok && coalescence(a, b, j, k, Axis::real);
+          ok = ok && (events_.size() == found || hopf_beside(points, j, k, forward));
         }
       }
     }
@@ -643,7 +715,7 @@ public:
       if (a.lam(j).imag() > 0.0 && b.lam(j).imag() > 0.0 && pa[uj] >= 0 && pb[uj] >= 0) {
         for (la::Index k = j + 1; k < n_all; ++k) {
           if (a.lam(k).imag() > 0.0 && b.lam(k).imag() > 0.0 &&
-              imaginary_axis_collision(a, b, j, k, noise)) {
+              imaginary_axis_collision(a.lam, b.lam, j, k, noise)) {
             ok = ok && coalescence(a, b, j, k, Axis::imaginary);
           }
         }
@@ -728,6 +800,7 @@ private:
     }
     const la::Complex c = on_axis(centre(a, b, j, k, U), axis);
     const auto [x, y] = pick_two(raw, c, c);
+    last_cluster_ = {U, 0.5 * (x + y)};
     return coalescence_indicator(x, y);
   }
 
@@ -741,23 +814,6 @@ private:
   /// The point of the axis nearest z.
   static la::Complex on_axis(const la::Complex z, const Axis axis) {
     return axis == Axis::real ? la::Complex(z.real(), 0.0) : la::Complex(0.0, z.imag());
-  }
-
-  /// Whether branches j and k collide on the imaginary axis between a and b: both on it at one
-  /// end, σ + iω and −σ + iω (the upper half of a Hamiltonian quadruple) at the other.
-  static bool imaginary_axis_collision(const Point& a, const Point& b, const la::Index j,
-                                       const la::Index k, const double noise) {
-    const auto both_on_axis = [&](const Point& p) {
-      return on_imaginary_axis(p.lam(j), noise) && on_imaginary_axis(p.lam(k), noise);
-    };
-    const auto symmetric_off_axis = [&](const Point& p) {
-      const double size = std::abs(p.lam(j).real() - p.lam(k).real());
-      const double slack = kAxisTol * std::abs(p.lam(j));
-      return !on_imaginary_axis(p.lam(j), noise) &&
-             std::abs(p.lam(j).real() + p.lam(k).real()) <= std::max(slack, 1e-6 * size) &&
-             std::abs(p.lam(j).imag() - p.lam(k).imag()) <= std::max(slack, 1e-6 * size);
-    };
-    return (both_on_axis(a) && symmetric_off_axis(b)) || (both_on_axis(b) && symmetric_off_axis(a));
   }
 
   /// A coalescence of branches j < k between a and b on the given axis: a simple root of the
@@ -775,12 +831,51 @@ private:
     };
     CriticalValue e;
     e.type = EventType::coalescence;
+    last_cluster_ = {std::numeric_limits<double>::infinity(), la::Complex()};
     e.U = find_root(indicator, a.U, b.U, fa, fb, options_.tolerance);
     e.first = static_cast<int>(std::min(j, k)) + 1;
     e.second = static_cast<int>(std::max(j, k)) + 1;
-    e.eigenvalue = on_axis(centre(a, b, j, k, e.U), axis);
+    // The double eigenvalue: the cluster's mean at the root-finder's last evaluation (within
+    // the tolerance of the root; the mean is analytic through the defective point), else
+    // interpolated between the step's ends.
+    const bool evaluated =
+        std::abs(last_cluster_.first - e.U) <= 1e-6 * std::max(1.0, std::abs(e.U));
+    e.eigenvalue = on_axis(evaluated ? last_cluster_.second : centre(a, b, j, k, e.U), axis);
     finish(e, a, b);
     return ok;
+  }
+
+  /// A Hopf crossing of the pair j, k in the step of its real-axis coalescence (the tracker does
+  /// not refine a step at a coalescence, BranchTracker::within_coalescing_pairs): the real part
+  /// of the complex side changes sign before the pair meets the real axis (a split, complex at
+  /// a) or after it leaves it (a merge, complex at b), e.g. Sec. 5.3.2 item 7, the crossing at
+  /// 16.49 just below the split at 16.58. Along the complex side Re λ runs from its value at
+  /// the complex end (or the last point where it was clearly non-zero) to the double value λc
+  /// of the coalescence: a sign change between them is a root of Re λ, located as hopf().
+  bool hopf_beside(const std::vector<Point>& points, const la::Index j, const la::Index k,
+                   const bool merge) {
+    const Point& a = points[points.size() - 2];
+    const Point& b = points.back();
+    const CriticalValue& c = events_.back();  // the coalescence just located
+    const double lc = c.eigenvalue.real();
+    if (on_imaginary_axis(c.eigenvalue, std::max(a.noise, b.noise))) {
+      return true;  // at the origin: the divergence of the pair, not a Hopf crossing
+    }
+    const Point& complex_end = merge ? b : a;
+    const la::Index up = complex_end.lam(j).imag() > 0.0 ? j : k;
+    const la::Index down = up == j ? k : j;
+    Point at_c = complex_end;  // the pair at the coalescence, the rest as at the complex end
+    at_c.U = c.U;
+    at_c.lam(up) = la::Complex(lc, 0.0);
+    at_c.lam(down) = la::Complex(lc, 0.0);
+    const auto differs = [&](const double re) { return (re < 0.0) != (lc < 0.0); };
+    if (merge) {
+      const bool crosses = !on_imaginary_axis(b.lam(up), b.noise) && differs(b.lam(up).real());
+      return !crosses || hopf(at_c, b, up, static_cast<int>(down));
+    }
+    const auto& memory = hopf_memory_[static_cast<std::size_t>(up)];
+    const bool crosses = memory.first != 0 && differs(static_cast<double>(memory.first));
+    return !crosses || hopf(points[memory.second], at_c, up, static_cast<int>(down));
   }
 
   bool hopf(const Point& a, const Point& b, const la::Index j, const int partner) {
@@ -836,7 +931,8 @@ private:
   }
 
   // Conservative systems produce mirror events (the ± real pairs coalesce together): one entry
-  // per (type, label, U).
+  // per (type, label, U), the one of the larger real part (the unstable side of a Hamiltonian
+  // quadruple ±σ ± iω, which decides the stability; which mirror sorts first is round-off).
   // A conservative system's divergence is also a coalescence at λ = 0 (±iω → 0 → ±σ): it is
   // reported once, as the divergence.
   void deduplicate() {
@@ -845,9 +941,13 @@ private:
     };
     std::vector<CriticalValue> out;
     for (const CriticalValue& e : events_) {
-      const bool dup = std::any_of(out.begin(), out.end(), [&](const CriticalValue& o) {
+      const auto twin = std::find_if(out.begin(), out.end(), [&](const CriticalValue& o) {
         return o.type == e.type && o.label == e.label && same_U(o, e);
       });
+      const bool dup = twin != out.end();
+      if (dup && e.eigenvalue.real() > twin->eigenvalue.real()) {
+        *twin = e;
+      }
       const bool divergence_too =
           e.type == EventType::coalescence &&
           std::any_of(events_.begin(), events_.end(), [&](const CriticalValue& o) {
@@ -875,6 +975,7 @@ private:
   const SweepOptions& options_;
   Evaluator& eval_;
   std::vector<std::pair<int, std::size_t>> hopf_memory_;  // per label: last clear sign, point
+  std::pair<double, la::Complex> last_cluster_;  // U and cluster mean of the last evaluation
   std::vector<CriticalValue> events_;
 };
 
@@ -886,6 +987,7 @@ StabilityResult sweep(const FrozenFamily& family, const SweepOptions& options) {
   EventLocator locator(options, eval);
   if (!tracker.start()) {
     result.message = eval.message();
+    result.eigen_solves = eval.eigen_solves();
     return result;
   }
   locator.start(tracker);
@@ -893,10 +995,12 @@ StabilityResult sweep(const FrozenFamily& family, const SweepOptions& options) {
   while (!tracker.finished()) {
     if (!tracker.advance(h) || !locator.detect(tracker)) {
       result.message = eval.message();
+      result.eigen_solves = eval.eigen_solves();
       return result;
     }
   }
   result.status = la::Status::success;
+  result.eigen_solves = eval.eigen_solves();
   result.critical = locator.events();
   for (const Point& p : tracker.points()) {
     result.loci.U.push_back(p.U);

@@ -118,6 +118,9 @@ struct StabilityResult {
   std::string message;     ///< empty on success; otherwise what failed and at which U
   Loci loci;
   std::vector<CriticalValue> critical;  ///< ascending in U
+  /// Eigen-analyses of D made by the sweep (tracker, locator and classification together): the
+  /// sweep's cost in a count that does not depend on the machine's load.
+  long eigen_solves = 0;
 };
 
 /// Sweeps U from options.U_begin to options.U_end, tracks every eigenvalue branch and locates,

@@ -6,7 +6,10 @@
 //  - two DOF, C = 0, K = [1 U; −U 2] (circulatory): the eigenvalues ±i, ±i√2 collide on the
 //    imaginary axis where the eigenvalues of K meet, 1 − 4U² = 0, U = 0.5, at λ = i√1.5;
 //  - two uncoupled DOF whose frequencies 1 and √(4 − 3U) cross at U = 1: continuity tracking
-//    must keep each label on its own branch (sorting would swap them).
+//    must keep each label on its own branch (sorting would swap them);
+//  - one DOF with c = 0.55 − U, k = 0.0025: coalescence (0.45), Hopf (0.55), coalescence (0.65)
+//    in two steps of 0.25 — the step is not refined at a coalescence, the Hopf crossing beside
+//    it is still found.
 #include "stability_analysis/stability_analysis.hpp"
 
 #include "contracts/contracts.hpp"
@@ -41,6 +44,11 @@ void crossing_family(const double U, SystemMatrices& out) {
   k(1, 1) = 4.0 - 3.0 * U;
   out = SystemMatrices{la::identity(2), 0.01 * la::identity(2), k, la::zeros(2)};
 }
+
+// ÿ + (0.55 − U) ẏ + 0.0025 y = 0: the pair turns complex where (0.55 − U)² = 4·0.0025, U = 0.45
+// (λ = −0.05), crosses the imaginary axis where the damping vanishes, U = 0.55, and turns real
+// again at U = 0.65 (λ = +0.05): three events within 0.2 of U, the last two in one step of 0.25.
+void flutter_window_family(const double U, SystemMatrices& out) { out = sdof(0.55 - U, 0.0025); }
 
 stab::SweepOptions sweep(const double from, const double to) {
   stab::SweepOptions o;
@@ -132,6 +140,36 @@ TEST(StabilityAnalysis, BranchesAreTrackedByContinuityNotSorted) {
   EXPECT_TRUE(near(std::abs(r.loci.lambda.back()(2)), std::sqrt(0.4), 1e-4));
   EXPECT_TRUE(near(std::abs(r.loci.lambda.back()(0)), 1.0, 1e-4));
   EXPECT_TRUE(r.critical.empty());
+}
+
+// A coalescence is located without refining the step down to min_step (the matching inside the
+// coalescing pair is ambiguous by nature there), and a Hopf crossing in the step of a
+// coalescence, before the split or after the merge, is still found, from either side. Expected
+// values in closed form (above); kRootTol as above. The count of eigen-analyses bounds the
+// cost: 5 sweep points, three roots of about 10 evaluations each, 2 classifications per event;
+// refining each coalescence step to min_step = 1e-7 (2 × log2(0.25/1e-7) ≈ 42 rejected and
+// accepted steps per coalescence) would exceed 100.
+// @req R-STAB-2 R-STAB-3
+TEST(StabilityAnalysis, CoalescenceStepsAreNotRefinedAndAHopfBesideOneIsFound) {
+  for (const bool upwards : {true, false}) {
+    stab::SweepOptions o = upwards ? sweep(0.0, 1.0) : sweep(1.0, 0.0);
+    o.step = 0.25;
+    const stab::StabilityResult r = stab::analyse(flutter_window_family, o);
+    ASSERT_EQ(r.status, la::Status::success) << r.message;
+    ASSERT_EQ(r.critical.size(), 3U) << (upwards ? "upwards" : "downwards");
+    EXPECT_EQ(r.critical[0].type, stab::EventType::coalescence);
+    EXPECT_EQ(r.critical[1].type, stab::EventType::hopf);
+    EXPECT_EQ(r.critical[2].type, stab::EventType::coalescence);
+    EXPECT_TRUE(near(r.critical[0].U, 0.45, kRootTol));
+    EXPECT_TRUE(near(r.critical[1].U, 0.55, kRootTol));
+    EXPECT_TRUE(near(r.critical[2].U, 0.65, kRootTol));
+    EXPECT_TRUE(near(r.critical[0].eigenvalue.real(), -0.05, 1e-9));  // −c/2 at the root
+    EXPECT_TRUE(near(r.critical[2].eigenvalue.real(), 0.05, 1e-9));
+    EXPECT_EQ(r.critical[1].before, stab::PhasePortrait::stable_focus);
+    EXPECT_EQ(r.critical[1].after, stab::PhasePortrait::unstable_focus);
+    EXPECT_EQ(r.critical[2].after, stab::PhasePortrait::unstable_node);
+    EXPECT_LT(r.eigen_solves, 60) << (upwards ? "upwards" : "downwards");
+  }
 }
 
 // @req R-STAB-5
