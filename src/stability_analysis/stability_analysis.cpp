@@ -612,9 +612,10 @@ private:
   /// question of continuity (the two meet at the coalescence): relabel_splits() numbers a
   /// split pair and the locator finds the event from either assignment (its indicator
   /// Re (λp − λq)² and its label U_{min,max} are symmetric in p, q), so the step is accepted;
-  /// any other ambiguity halves it.
-  [[nodiscard]] static bool within_coalescing_pairs(const std::vector<Ambiguity>& unclear,
-                                                    const Point& cur, const Point& next) {
+  /// any other ambiguity halves it. A real-axis coalescence counts only between tracked labels
+  /// (the ones the locator searches for it).
+  [[nodiscard]] bool within_coalescing_pairs(const std::vector<Ambiguity>& unclear,
+                                             const Point& cur, const Point& next) const {
     if (unclear.empty()) {
       return true;
     }
@@ -627,9 +628,11 @@ private:
       }
       const auto p = static_cast<std::size_t>(u.p);
       const auto q = static_cast<std::size_t>(u.q);
+      const bool tracked = u.q < n_tracked_;
       const bool splits = pc[p] == static_cast<int>(u.q) && pn[p] < 0 && pn[q] < 0;
       const bool merges = pn[p] == static_cast<int>(u.q) && pc[p] < 0 && pc[q] < 0;
-      return splits || merges || imaginary_axis_collision(cur.lam, next.lam, u.p, u.q, noise);
+      return (tracked && (splits || merges)) ||
+             imaginary_axis_collision(cur.lam, next.lam, u.p, u.q, noise);
     });
   }
 
