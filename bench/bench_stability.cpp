@@ -73,7 +73,8 @@ void BM_Table5_1Sweep40(benchmark::State& state) {
     o.step = 0.25;
     o.tolerance = 1e-12;
     const flexb::stab::StabilityResult r = flexb::stab::analyse(f, o);
-    const std::vector<double> statics = flexb::stab::static_critical_values(f, 0.0, 37.0, 740, 1e-12);
+    const std::vector<double> statics =
+        flexb::stab::static_critical_values(f, 0.0, 37.0, 740, 1e-12);
     solves = r.eigen_solves;
     found = r.critical.size() + statics.size();
     benchmark::DoNotOptimize(found);

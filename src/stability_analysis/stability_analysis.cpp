@@ -341,11 +341,11 @@ struct Ambiguity {
 
 /// Matching of predicted values to new raw eigenvalues: greedy by ascending distance (the
 /// closest pair first, then the closest of the rest, …). Writes the new values in label order
-/// into out and returns the checked labels whose match was ambiguous. When every predicted value has its own nearest raw
-/// value (the usual case along a sweep), that is what the greedy matching assigns — a pair
-/// (p, r) with r nearest to p comes before every other pair of p, and no other p′ can take r
-/// first, since p′'s own nearest pair comes before (p′, r) — so the O(n² log n) sort runs only
-/// where two predicted values share a nearest one.
+/// into out and returns the checked labels whose match was ambiguous. When every predicted
+/// value has its own nearest raw value (the usual case along a sweep), that is what the greedy
+/// matching assigns — a pair (p, r) with r nearest to p comes before every other pair of p, and
+/// no other p′ can take r first, since p′'s own nearest pair comes before (p′, r) — so the
+/// O(n² log n) sort runs only where two predicted values share a nearest one.
 std::vector<Ambiguity> match(const la::ComplexVector& predicted, const la::ComplexVector& raw,
                              const double ambiguity, const double abs_tol,
                              const la::Index n_checked, la::ComplexVector& out) {
