@@ -253,7 +253,13 @@ int run_sweep(const SweepOptions& o) {
   so.on_row = [progress](const std::int64_t done, const std::int64_t n) {
     progress->update("point " + std::to_string(done) + " of " + std::to_string(n));
   };
-  const sweep::Totals t = sweep::run(grid, base, a.columns, a.evaluate, so);
+  sweep::Totals t;
+  try {
+    t = sweep::run(grid, base, a.columns, a.evaluate, so);
+  } catch (const sweep::EngineUnavailable& e) {
+    std::cerr << "flexb sweep: " << e.what() << "\n";
+    return kBadInput;
+  }
   progress->finish();
   if (!t.writer) {
     return kSuccess;

@@ -2,7 +2,9 @@
 // ranks 1 … N−1 ask for a point, compute it, send its row back with the next request (dynamic
 // load balancing: a rank busy with an expensive point simply asks later). Rank 0 polls for
 // messages with a short sleep between probes, so on an oversubscribed machine it leaves the
-// cores to the workers.
+// cores to the workers. Built as the plugin flexb_sweep_mpi (a CMake MODULE library), which the
+// sweep loads only under an MPI launcher (plugin.cpp): a flexb that runs no such sweep maps no MPI
+// library.
 #include "parameter_sweep/engine.hpp"
 
 #include <mpi.h>
@@ -74,28 +76,48 @@ void dispatcher(const std::vector<std::int64_t>& pending, const int size, const 
   }
 }
 
+/// The engine: MPI initialised on construction, finalised on destruction.
+class MpiSession final : public MpiEngine {
+public:
+  MpiSession() {
+    MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  MpiSession(MpiSession&&) = delete;
+  MpiSession& operator=(MpiSession&&) = delete;
+  ~MpiSession() override { MPI_Finalize(); }
+  [[nodiscard]] int rank() const noexcept override { return rank_; }
+  [[nodiscard]] int size() const noexcept override { return size_; }
+  void distribute(const std::vector<std::int64_t>& pending, const Compute& compute,
+                  const Write& write) const override {
+    if (rank_ == 0) {
+      dispatcher(pending, size_, write);
+    } else {
+      worker(compute);
+    }
+  }
+  [[noreturn]] void abort(const int status) const override {
+    MPI_Abort(MPI_COMM_WORLD, status);
+    std::abort();  // MPI_Abort does not return; this is for [[noreturn]]
+  }
+
+private:
+  int rank_ = 0;
+  int size_ = 1;
+};
+
 }  // namespace
 
-MpiSession::MpiSession() {
-  MPI_Init(nullptr, nullptr);
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
-}
+}  // namespace flexb::sweep::detail
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
-
-void MpiSession::distribute(const std::vector<std::int64_t>& pending, const Compute& compute,
-                            const Write& write) const {
-  if (rank_ == 0) {
-    dispatcher(pending, size_, write);
-  } else {
-    worker(compute);
+// The plugin's factory (engine.hpp: MpiEngineFactory), found by name with dlsym.
+extern "C" flexb::sweep::detail::MpiEngine* flexb_sweep_mpi_engine() {
+  try {
+    return new flexb::sweep::detail::MpiSession();  // NOLINT(cppcoreguidelines-owning-memory): the loader owns it
+  } catch (...) {  // (no memory: the loader reports that no engine was made)
+    return nullptr;
   }
 }
-
-void MpiSession::abort(const int status) {
-  MPI_Abort(MPI_COMM_WORLD, status);
-  std::abort();  // MPI_Abort does not return; this is for [[noreturn]]
-}
-
-}  // namespace flexb::sweep::detail

@@ -1,7 +1,7 @@
 // Module: parameter sweep (behaviour-hiding module beyond the thesis's thirteen; MG M23).
-// Secret: how a grid of scene parameters is enumerated, distributed over threads (TBB) and
-// processes (MPI) and collected into one streamed, resumable table. Neither TBB nor MPI appears
-// in this header. Interface specification: interfaces/parameter_sweep.md.
+// Secret: how a grid of scene parameters is enumerated, distributed over threads and processes
+// (MPI, loaded at run time as a plugin only under an MPI launcher) and collected into one
+// streamed, resumable table. MPI appears neither in this header nor in the module's library. Interface specification: interfaces/parameter_sweep.md.
 #pragma once
 
 #include "problem_definition/scene.hpp"
@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -123,13 +124,25 @@ struct Totals {
 /// MPI, PMI or PMIx names a rank.
 [[nodiscard]] bool under_mpi_launcher();
 
+/// Thrown by run under an MPI launcher when the MPI engine (the plugin flexb_sweep_mpi) cannot
+/// be loaded: what() names every path tried (mpi_engine_paths) and dlerror()'s reason for each.
+class EngineUnavailable : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Where run looks for the MPI engine, in this order: lib/flexb/ beside the bin/ of the running
+/// program (/proc/self/exe: an installed flexb, `cmake --install`), then the build tree's plugin.
+[[nodiscard]] std::vector<std::filesystem::path> mpi_engine_paths();
+
 /// Runs the sweep: validates every point (validate_all), then computes each point not yet in
 /// DIR/sweep.csv with evaluate — on options.jobs threads, or, under an MPI launcher, on the ranks
 /// 1 … N−1 fed one point at a time by rank 0 (dynamic load balancing) — and streams one row per
 /// point as it finishes: the swept values, "point", "status", then columns. Writes
 /// DIR/sweep.json at the end. Pre: columns not empty; jobs ≥ 1 (InvalidArgument). Throws
 /// SceneError for a bad point, InvalidArgument when --resume finds a CSV of another sweep,
-/// out::OutputError when a file cannot be written.
+/// out::OutputError when a file cannot be written, EngineUnavailable under an MPI launcher
+/// without a loadable MPI engine.
 [[nodiscard]] Totals run(const Grid& grid, const BaseScene& base,
                          const std::vector<std::string>& columns, const Evaluate& evaluate,
                          const Options& options);

@@ -13,7 +13,6 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <sstream>
 
 namespace flexb::sweep {
@@ -289,10 +288,9 @@ Totals run(const Grid& grid, const BaseScene& base, const std::vector<std::strin
   require(options.jobs >= 1, "sweep::run", "jobs", options.jobs, ">= 1");
   validate_all(base, grid);  // a bad point is refused before anything runs
   const auto start = std::chrono::steady_clock::now();
-  std::optional<detail::MpiSession> mpi;
-  if (under_mpi_launcher()) {
-    mpi.emplace();
-  }
+  // The MPI engine is loaded only under a launcher; it finalises MPI when run returns.
+  const std::unique_ptr<detail::MpiEngine> mpi =
+      under_mpi_launcher() ? detail::load_mpi_engine(mpi_engine_paths()) : nullptr;
   Totals t;
   t.points = grid.n_points();
   t.jobs = options.jobs;
@@ -351,7 +349,7 @@ Totals run(const Grid& grid, const BaseScene& base, const std::vector<std::strin
     out::write_file_atomically(t.json, json_of(grid, options, t, std::move(failures)).dump() + "\n");
   } catch (...) {
     if (mpi && mpi->size() > 1) {
-      detail::MpiSession::abort(2);  // the workers would wait for points forever
+      mpi->abort(2);  // the workers would wait for points forever
     }
     throw;
   }

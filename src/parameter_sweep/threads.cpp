@@ -1,14 +1,16 @@
-// The thread engine of the parameter sweep: a TBB task arena of `jobs` threads; points are
-// taken one at a time (simple partitioner, grain 1), so a thread that finishes a cheap point
-// takes the next one (work stealing balances points whose cost differs by 100×).
+// The thread engine of the parameter sweep: the calling thread and jobs − 1 std::jthreads take
+// the pending points one at a time from an atomic counter, so a thread that finishes a cheap
+// point takes the next one (dynamic balancing of points whose cost differs by 100×, as a
+// parallel loop with grain 1 and TBB's simple partitioner did; no library beyond the standard
+// one is loaded at a start of flexb, NFR-CLI-1).
 #include "parameter_sweep/engine.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/partitioner.h>
-#include <oneapi/tbb/task_arena.h>
-
+#include <algorithm>
+#include <atomic>
+#include <exception>
 #include <mutex>
+#include <system_error>
+#include <thread>
 
 namespace flexb::sweep::detail {
 
@@ -20,20 +22,40 @@ void run_threads(const std::vector<std::int64_t>& pending, const int jobs, const
     }
     return;
   }
-  std::mutex writing;
-  tbb::task_arena arena(jobs);
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, pending.size(), 1),
-        [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            const Computed c = compute(pending[i]);
-            const std::lock_guard<std::mutex> lock(writing);
-            write(c);
-          }
-        },
-        tbb::simple_partitioner());
-  });
+  std::atomic<std::size_t> next{0};
+  std::mutex writing;           // one write at a time; guards failure
+  std::exception_ptr failure;   // the first exception of any thread
+  const auto work = [&]() noexcept {
+    for (std::size_t i = next.fetch_add(1); i < pending.size(); i = next.fetch_add(1)) {
+      try {
+        const Computed c = compute(pending[i]);
+        const std::lock_guard<std::mutex> lock(writing);
+        write(c);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(writing);
+        if (!failure) {
+          failure = std::current_exception();
+        }
+        next.store(pending.size());  // no further point is handed out
+      }
+    }
+  };
+  {
+    const std::size_t threads = std::min(static_cast<std::size_t>(jobs), pending.size());
+    std::vector<std::jthread> workers;
+    workers.reserve(threads);
+    for (std::size_t k = 1; k < threads; ++k) {
+      try {
+        workers.emplace_back(work);
+      } catch (const std::system_error&) {
+        break;  // no more threads to be had: the points run on those started
+      }
+    }
+    work();
+  }  // the workers are joined here
+  if (failure) {
+    std::rethrow_exception(failure);
+  }
 }
 
 }  // namespace flexb::sweep::detail

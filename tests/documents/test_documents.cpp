@@ -485,7 +485,7 @@ TEST(Portability, DependenciesAreDebianPackagesOnly) {
       {"CLI11", "libcli11-dev"},       {"Boost", "libboost-dev"},
       {"Python3", "python3"},          {"GTest", "libgtest-dev"},
       {"benchmark", "libbenchmark-dev"}, {"Threads", "build-essential"},
-      {"TBB", "libtbb-dev"},           {"MPI", "libopenmpi-dev"},
+      {"MPI", "libopenmpi-dev"},
       {"SUNDIALS", "libsundials-dev"}};
   const std::string setup = read(kSource / "tools" / "setup");
   EXPECT_TRUE(contains(setup, "apt-get install"));

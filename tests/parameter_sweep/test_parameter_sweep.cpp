@@ -4,10 +4,12 @@
 // values), so every expected row follows from the grid; the real analyses are tested through
 // flexb sweep in tests/flexb/test_sweep.cpp.
 #include "contracts/contracts.hpp"
+#include "parameter_sweep/engine.hpp"
 #include "flexb_test_support.hpp"
 #include "sweep_test_support.hpp"
 #include "toy_sweep.hpp"
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace flexb::testing {
 namespace {
@@ -203,6 +206,31 @@ TEST(SweepRun, ThreadsEqualSerial) {
   EXPECT_EQ(sorted_lines(threads / "sweep.csv"), sorted_lines(serial / "sweep.csv"));
 }
 
+// @req R-SWEEP-4
+// An exception of one thread (here the progress callback of the third row, on 2 threads) ends
+// the sweep with that exception once both threads have stopped, and no further point is handed
+// out: at most one more row (the other thread's point in progress) than the 3 written before it.
+TEST(SweepRun, ThreadExceptionStopsTheSweep) {
+  const fs::path dir = fresh_dir("thread-throws");
+  sweep::Options o;
+  o.dir = dir;
+  o.jobs = 2;
+  o.on_row = [](const std::int64_t done, std::int64_t /*n*/) {
+    if (done == 3) {
+      throw std::runtime_error("progress failed at row 3");
+    }
+  };
+  try {
+    (void)sweep::run(toy_grid(), toy_base(), toy_columns(), toy_evaluate(), o);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "progress failed at row 3");
+  }
+  const std::vector<std::string> lines = sorted_lines(dir / "sweep.csv");
+  EXPECT_GE(lines.size(), 1U + 3U);  // the header and the rows written before the exception
+  EXPECT_LE(lines.size(), 1U + 4U);  // of 20 points
+}
+
 // @req R-SWEEP-5
 // Resume: the CSV cut inside its 8th data row (as a kill during a write leaves it) and its last
 // rows removed; the resumed sweep computes only the missing points and gives the same table.
@@ -301,6 +329,34 @@ TEST(SweepRun, NoLauncherNoMpi) {
     EXPECT_FALSE(sweep::under_mpi_launcher());
   }
   EXPECT_EQ(toy_run(fresh_dir("no-mpi"), 1).ranks, 1);
+}
+
+// @req R-SWEEP-4
+// The MPI engine is a plugin: looked for beside an installed program's bin/ (lib/flexb/), then in
+// the build tree, where the build put it. A plugin that cannot be loaded is an EngineUnavailable
+// naming each path tried with dlerror()'s reason: a missing file, and a library (the C library
+// this test already has loaded) without the engine's factory.
+TEST(SweepRun, MpiEngineLoadedFromTheInstallOrTheBuildTree) {
+  const std::vector<fs::path> paths = sweep::mpi_engine_paths();
+  ASSERT_EQ(paths.size(), 2U);
+  const fs::path program = fs::read_symlink("/proc/self/exe");
+  EXPECT_EQ(paths[0], (program.parent_path().parent_path() / "lib" / "flexb" /
+                       paths[1].filename()).lexically_normal());
+  EXPECT_TRUE(fs::exists(paths[1])) << paths[1];
+  Dl_info libc{};
+  ASSERT_NE(dladdr(reinterpret_cast<void*>(&std::abort), &libc), 0);  // NOLINT: a function's address
+  const fs::path missing = fresh_dir("no-engine") / "libflexb_sweep_mpi.so";
+  try {
+    (void)sweep::detail::load_mpi_engine({missing, libc.dli_fname});
+    ADD_FAILURE() << "no exception";
+  } catch (const sweep::EngineUnavailable& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(missing.string() + ": cannot open shared object file"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find(std::string(libc.dli_fname) + ": undefined symbol: flexb_sweep_mpi_engine"),
+              std::string::npos) << what;
+    EXPECT_NE(what.find("cmake --install"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
