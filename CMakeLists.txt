@@ -23,18 +23,23 @@ set(FLEXB_TEST_CXX_FLAGS "" CACHE STRING
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
+# toml++'s implementation is compiled into flexb, once: the static library tomlplusplus_compiled
+# (src/problem_definition/CMakeLists.txt). Debian ships it only as the shared libtomlplusplus.so,
+# which a start of flexb mapped and relocated (NFR-CLI-1). Users of toml++ link that target, not
+# the package's tomlplusplus::tomlplusplus, which links the shared library.
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # Optional: SUNDIALS 6 (Debian libsundials-dev, tools/setup) for the peer solvers of
 # src/peer_solvers. Absent (or FLEXB_WITH_SUNDIALS=OFF): flexb is built without them and
 # `flexb accuracy --peers` says so (exit 2). SUNDIALS 7 changed the calls used (SUNContext,
-# the error handler), so only a 6.x is taken.
+# the error handler), so only a 6.x is taken. Its static libraries are linked (Debian ships
+# them; src/peer_solvers/CMakeLists.txt says why).
 set(FLEXB_HAVE_SUNDIALS OFF)
 if(FLEXB_WITH_SUNDIALS)
   find_package(SUNDIALS 6 CONFIG QUIET)
-  if(SUNDIALS_FOUND AND SUNDIALS_VERSION VERSION_LESS 7 AND TARGET SUNDIALS::cvode_shared
-     AND TARGET SUNDIALS::ida_shared AND TARGET SUNDIALS::sunlinsoldense_shared)
+  if(SUNDIALS_FOUND AND SUNDIALS_VERSION VERSION_LESS 7 AND TARGET SUNDIALS::cvode_static
+     AND TARGET SUNDIALS::ida_static)
     set(FLEXB_HAVE_SUNDIALS ON)
   endif()
 endif()

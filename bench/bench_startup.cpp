@@ -13,16 +13,9 @@ namespace {
 using flexb::bench::children_cpu;
 using flexb::bench::run_child;
 
-// `flexb --version` start to exit (the dynamic loader, the libraries' static initialisation,
-// the command line's construction), its standard output to /dev/null. The counter "cpu" is the
-// child's CPU time (user + system, getrusage) per run: the process's own cost, not the
-// spawning's. Target ≤ 2 ms. FLEXB_STARTUP_BINARY in the environment names another flexb to
-// time (a build before a change, for the comparison).
-void BM_FlexbVersion(benchmark::State& state) {
-  const char* other = std::getenv("FLEXB_STARTUP_BINARY");
-  std::string binary = other != nullptr ? other : FLEXB_BINARY;
-  std::string version = "--version";
-  char* argv[] = {binary.data(), version.data(), nullptr};
+/// Spawns argv once per iteration; the counter "cpu_ms" is the children's CPU time (user +
+/// system, getrusage) per run: the process's own cost, not the spawning's.
+void time_children(benchmark::State& state, char** argv) {
   const double cpu0 = children_cpu();
   long runs = 0;
   for (auto _ : state) {
@@ -35,7 +28,30 @@ void BM_FlexbVersion(benchmark::State& state) {
   state.counters["cpu_ms"] = runs > 0 ? 1e3 * (children_cpu() - cpu0) / static_cast<double>(runs) : 0.0;
 }
 
+// `flexb --version` start to exit (the dynamic loader, the libraries' static initialisation,
+// the command line's construction), its standard output to /dev/null. Target ≤ 2 ms of the
+// child's CPU. FLEXB_STARTUP_BINARY in the environment names another flexb to time (a build
+// before a change, for the comparison).
+void BM_FlexbVersion(benchmark::State& state) {
+  const char* other = std::getenv("FLEXB_STARTUP_BINARY");
+  std::string binary = other != nullptr ? other : FLEXB_BINARY;
+  std::string version = "--version";
+  char* argv[] = {binary.data(), version.data(), nullptr};
+  time_children(state, argv);
+}
+
+// The floor beside it: /bin/true (a C program: the dynamic loader and the C library only), timed
+// the same way, so that a median of BM_FlexbVersion taken on a loaded machine can be read
+// against what any process costs there at the same time.
+void BM_BinTrue(benchmark::State& state) {
+  std::string binary = "/bin/true";
+  char* argv[] = {binary.data(), nullptr};
+  time_children(state, argv);
+}
+
 }  // namespace
 
 // @req NFR-CLI-1
 BENCHMARK(BM_FlexbVersion)->Unit(benchmark::kMillisecond);
+// @req NFR-CLI-1
+BENCHMARK(BM_BinTrue)->Unit(benchmark::kMillisecond);

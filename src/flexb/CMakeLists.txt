@@ -57,6 +57,15 @@ foreach(u IN LISTS flexb_main_uses)
 endforeach()
 target_link_libraries(flexb PRIVATE CLI11::CLI11 flexb_warnings flexb-commit-header)
 target_compile_definitions(flexb PRIVATE FLEXB_VERSION="${PROJECT_VERSION}")
+# The optimised flexb links the C++ standard library statically (NFR-CLI-1): the dynamic loader
+# then maps and relocates libstdc++.so at no start (measured about 1 ms of CPU a start on the
+# loaded test machine: requirements/functional/command.md). Only the Release configuration: the
+# sanitizers of the instrumented builds replace operator new and delete, which a static
+# libstdc++ would define in the program itself. libgcc stays shared: the MPI plugin
+# (src/parameter_sweep) uses the shared libstdc++, and an exception of flexb's code thrown
+# through the plugin's frames (a failed write on rank 0) must be unwound by one unwinder, which
+# a static libgcc in flexb would not share with the plugin (tried: std::terminate).
+target_link_options(flexb PRIVATE $<$<CONFIG:Release>:-static-libstdc++>)
 
 # `cmake --install build/release --prefix /usr/local` (the quick start's last step) puts flexb on
 # PATH; the plotter stays tools/plot.py of this source tree (its path is compiled in).

@@ -2,4 +2,4 @@
 flexb_test(NAME verify_integration SOURCES verify_chapter4.cpp
            USES verification_catalogue time_integration invariants data_base kinematic_parameters
                 dynamic_equations rayleigh_damping stability_analysis linear_solvers
-           EXTERNAL tomlplusplus::tomlplusplus LABELS verification)
+           EXTERNAL tomlplusplus_compiled LABELS verification)

@@ -8,7 +8,7 @@ flexb_test(NAME verify_spatial SOURCES verify_rotating_cantilever.cpp verify_rot
            USES element_matrices linear_solvers linear_algebra contracts data_base dynamic_equations
                 time_integration invariants kinematic_parameters coordinate_transformation
                 problem_definition verification_catalogue stability_analysis
-           EXTERNAL tomlplusplus::tomlplusplus LABELS verification)
+           EXTERNAL tomlplusplus_compiled LABELS verification)
 # The Table 1 rows are read from the catalogue's JSON that the fixture test verify_report
 # (tests/flexb) writes with the flexb binary.
 flexb_test_properties(RotatingRuns.TableOneRowsOfTheRotatingRuns FIXTURES_REQUIRED verify_report)
