@@ -41,7 +41,6 @@ Index band_lu(const Index n, double* ab, Index* piv) {
     const Index km = std::min(KL, n - 1 - j);
     Index p = 0;  // idamax: the first of the largest |a_ij|, i = j … j + km
     double best = std::abs(cj[kv]);
-#pragma GCC unroll 8
     for (Index i = 1; i <= KL && i <= km; ++i) {
       if (std::abs(cj[kv + i]) > best) {
         best = std::abs(cj[kv + i]);
@@ -61,7 +60,6 @@ Index band_lu(const Index n, double* ab, Index* piv) {
     }
     if (km > 0) {
       const double inv = 1.0 / cj[kv];  // dscal
-#pragma GCC unroll 8
       for (Index i = 1; i <= KL && i <= km; ++i) {
         cj[kv + i] *= inv;
       }
@@ -70,7 +68,6 @@ Index band_lu(const Index n, double* ab, Index* piv) {
         const double y = ck[kv];
         if (y != 0.0) {
           const double t = -y;
-#pragma GCC unroll 8
           for (Index i = 1; i <= KL && i <= km; ++i) {
             ck[kv + i] += cj[kv + i] * t;
           }
@@ -94,7 +91,6 @@ void band_solve(const Index n, const double* ab, const Index* piv, double* x) {
     if (x[j] != 0.0) {
       const double t = -x[j];
       const double* cj = ab + j * ld;
-#pragma GCC unroll 8
       for (Index i = 1; i <= KL && i <= lm; ++i) {
         x[j + i] += cj[kd + i] * t;
       }
@@ -105,7 +101,6 @@ void band_solve(const Index n, const double* ab, const Index* piv, double* x) {
       const double* cj = ab + j * ld;
       x[j] /= cj[kd];
       const double t = x[j];
-#pragma GCC unroll 16
       for (Index d = 1; d <= kd && d <= j; ++d) {  // x[i], i = j − d, down to max(0, j − kd)
         x[j - d] -= t * cj[kd - d];
       }
