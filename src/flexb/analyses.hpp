@@ -77,6 +77,12 @@ struct SpatialRun {
 };
 [[nodiscard]] SpatialRun spatial_run_of(const scene::Scene& s);
 
+/// The DOFs a tip-error target (time.method = "auto", integ::Options::target_dofs) measures:
+/// the deflections of the planar model's free ends (tip_y; left_tip_y of a nested beam in a
+/// simply-supported envelope), or the spatial tip's y and z.
+[[nodiscard]] std::vector<la::Index> tip_dofs(const db::Model& model);
+[[nodiscard]] std::vector<la::Index> tip_dofs(const dyn::SpatialBeamSystem& system);
+
 /// What a run of a beam scene will cost, before it runs (run_estimate.cpp, docs/outputs.md): a
 /// constant step's count is exact; an adaptive rule is probed — the scene integrated for at most
 /// probe_attempts step attempts (and 0.2 s) — and the probe's count extrapolated to time.end by
@@ -88,6 +94,11 @@ struct RunEstimate {
   long probe_attempts = 0;   ///< step attempts the probe made
   double probe_t = 0.0;      ///< s, the time the probe reached
   integ::Status probe_status = integ::Status::completed;
+  /// The method and relative tolerance the probe ran (time.method = "auto": the choice for the
+  /// target, R-INT-23) and the error scale S of that choice (0 without a target).
+  integ::Method method = integ::Method::newmark;
+  double tolerance = 0.0;
+  double error_scale = 0.0;
 };
 /// Pre: a beam scene with [time]; probe_attempts ≥ 1.
 [[nodiscard]] RunEstimate estimate_run(const scene::Scene& s, long probe_attempts);

@@ -4,9 +4,12 @@
 // --no-plot; --plot=FILE puts it elsewhere). With --peers the study also runs SUNDIALS CVODE
 // (BDF) and IDA on the same systems (src/peer_solvers) and prints flexb's CPU against theirs.
 // A spatial scene (beam.model = "spatial", Ch. 6) is studied on its SpatialBeamSystem, measuring
-// the tip's y and z: a run's error is the larger of the two, each reported in the CSV.
+// the tip's y and z: a run's error is the larger of the two, each reported in the CSV; a nested
+// beam in a simply-supported envelope (Sec. 4.3) both free ends, tip_y and left_tip_y, alike.
 #include "contracts/contracts.hpp"
 #include "data_base/data_base.hpp"
+#include "data_base/nested.hpp"
+#include "dynamic_equations/beam_system.hpp"
 #include "dynamic_equations/spatial_system.hpp"
 #include "dynamic_equations/static_shape.hpp"
 #include "flexb/command.hpp"
@@ -95,6 +98,29 @@ wp::SystemFactory spatial_system(const scene::Scene& s) {
   };
 }
 
+/// A nested beam in a simply-supported envelope (Sec. 4.3, Fig. 4.20) has two free ends: its
+/// study measures both, tip_y and left_tip_y (flexb run's history columns), on the planar
+/// BeamSystem from the scene's initial shape (both tips deflected, as flexb run starts it).
+bool has_left_tip(const scene::Scene& s) {
+  return db::free_ends(db::Model(scene::model_spec(s))).left.has_value();
+}
+
+wp::SystemFactory two_tip_system(const scene::Scene& s) {
+  return [initial = initial_shape(s)](const db::Model& model) {
+    auto system = std::make_unique<dyn::BeamSystem>(model);
+    const db::Model& m = system->model();
+    wp::MeshSystem ms;
+    ms.initial = initial(m);
+    const db::FreeEnds ends = db::free_ends(m);
+    ms.measured.push_back(m.free_dof(m.node_dof(ends.right, 0)));
+    if (ends.left) {
+      ms.measured.push_back(m.free_dof(m.node_dof(*ends.left, 0)));
+    }
+    ms.system = std::move(system);
+    return ms;
+  };
+}
+
 /// The scene's pre-conditions of a study: a beam scene with [time], a free tip, a deflection.
 void require_study_scene(const scene::Scene& s) {
   scene::require_beam_scene(s, "flexb accuracy", true);
@@ -118,6 +144,10 @@ wp::StudySpec study_spec(const scene::Scene& s, const AccuracyOptions& o) {
     spec.system = spatial_system(s);
     spec.measured = {"tip_y", "tip_z"};
     spec.other_planes = {scene::out_of_plane_spec(s)};
+  } else if (has_left_tip(s)) {
+    spec.system = two_tip_system(s);
+    spec.initial = initial_shape(s);
+    spec.measured = {"tip_y", "left_tip_y"};
   } else {
     spec.initial = initial_shape(s);
   }
@@ -338,11 +368,13 @@ Registration register_accuracy(CLI::App& app) {
       ->check(CLI::Range(1, scene::kMaxElements));
   cmd->add_option("--methods", opts->methods,
                   "Methods (default all): newmark-constant, newmark-jerk, newmark-error, "
-                  "galpha-constant, galpha-error, radau-constant, radau-error")
+                  "galpha-constant, galpha-error, radau-constant, radau-error; and auto "
+                  "(not in the default: time.method = \"auto\", its tolerances the tip-error "
+                  "targets 1e-4, 1e-5, ... m)")
       ->delimiter(',')
       ->check(CLI::IsMember({"newmark-constant", "newmark-jerk", "newmark-error",
                              "galpha-constant", "galpha-error", "radau-constant",
-                             "radau-error"}));
+                             "radau-error", "auto"}));
   cmd->add_option("--rho-inf", opts->rho_infinity, "rho_infinity of generalised-alpha (default 0.8)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--tolerances", opts->tolerances, "Tolerances per method (default 6, >= 5)")

@@ -103,6 +103,10 @@ integ::Options integration_options(const scene::Time& tm) {
     case scene::Method::newmark: o.method = integ::Method::newmark; break;
     case scene::Method::generalized_alpha: o.method = integ::Method::generalized_alpha; break;
     case scene::Method::radau_iia: o.method = integ::Method::radau_iia; break;
+    case scene::Method::automatic:  // chosen by the integration from the target (R-INT-23)
+      o.method = integ::Method::radau_iia;
+      o.error_target = tm.tolerance;
+      break;
   }
   o.rho_infinity = tm.rho_inf;
   switch (tm.step) {
@@ -114,7 +118,7 @@ integ::Options integration_options(const scene::Time& tm) {
   o.t_end = tm.end;
   o.dt = tm.dt;
   o.jerk_critical = tm.jerk_critical;
-  o.tolerance = tm.tolerance;
+  o.tolerance = tm.method == scene::Method::automatic ? integ::Options{}.tolerance : tm.tolerance;
   o.dt_floor = tm.dt_floor;
   o.output_interval = tm.output_interval;
   o.max_steps = tm.max_steps;
@@ -150,6 +154,29 @@ la::Vector initial_deflection(const scene::Scene& s, const db::Model& model) {
                   "0 with a pinned or clamped tip (the tip-load shape needs a free tip)");
   }
   return dyn::tip_load_shape(model, s.derived.L, s.initial.tip_deflection);
+}
+
+std::vector<la::Index> tip_dofs(const db::Model& model) {
+  std::vector<la::Index> dofs;
+  const db::FreeEnds ends = db::free_ends(model);
+  for (const std::optional<int> node : {std::optional<int>(ends.right), ends.left}) {
+    if (node && model.free_dof(model.node_dof(*node, 0)) >= 0) {
+      dofs.push_back(model.free_dof(model.node_dof(*node, 0)));
+    }
+  }
+  return dofs;
+}
+
+std::vector<la::Index> tip_dofs(const dyn::SpatialBeamSystem& system) {
+  std::vector<la::Index> dofs;
+  for (const int c : {0, 1}) {
+    const la::Index i =
+        system.free_dof(dyn::SpatialBeamSystem::node_dof(system.model().tip_node(), c));
+    if (i >= 0) {
+      dofs.push_back(i);
+    }
+  }
+  return dofs;
 }
 
 SpatialRun spatial_run_of(const scene::Scene& s) {
@@ -354,13 +381,24 @@ out::Json summary_json(const scene::Scene& s, const integ::Options& options,
   j.set("scene", s.file).set("title", s.title).set("version", version());
   j.set("effects", out::Json::strings(s.effects.names()));
   j.set("elements", s.beam->elements);
-  j.set("method", std::string(integ::to_string(options.method)));
-  if (options.method == integ::Method::generalized_alpha) {
+  // The method the run used: with method = "auto" the one chosen for the target (R-INT-23).
+  j.set("method", std::string(integ::to_string(r.method)));
+  if (r.method == integ::Method::generalized_alpha) {
     j.set("rho_inf", options.rho_infinity);
   }
-  j.set("step_control", std::string(integ::to_string(options.control)));
-  if (options.control == integ::StepControl::error) {
-    j.set("tolerance", options.tolerance);
+  j.set("step_control", std::string(integ::to_string(r.control)));
+  if (r.control == integ::StepControl::error) {
+    j.set("tolerance", r.tolerance);
+  }
+  if (options.error_target > 0.0) {
+    j.set("method_requested", "auto").set("error_target", options.error_target);
+    j.set("error_scale", r.error_scale).set("target_runs", r.target_runs);
+    // NaN (the check run did not complete) is left out.
+    if (std::isfinite(r.target_estimate)) {
+      j.set("target_estimate", r.target_estimate);
+    }
+    j.set("target_met", std::isfinite(r.target_estimate) &&
+                            r.target_estimate <= integ::kTargetAccept * options.error_target);
   }
   j.set("t_start", options.t_start).set("t_end", options.t_end).set("t_reached", r.t_reached);
   j.set("steps", static_cast<std::int64_t>(r.steps));
@@ -513,9 +551,11 @@ private:
 
 /// write_run of a spatial scene (the refusals of flexb run come first: no --invariants,
 /// --field, --plot, --animate).
-integ::Summary write_spatial_run(const scene::Scene& s, const integ::Options& options,
+integ::Summary write_spatial_run(const scene::Scene& s, const integ::Options& scene_options,
                                  const RunWriting& w) {
   const SpatialRun run = spatial_run_of(s);
+  integ::Options options = scene_options;
+  options.target_dofs = tip_dofs(run.system);
   const std::filesystem::path csv_path = w.dir / "history.csv";
   out::AtomicFile history(csv_path);
   SpatialRows rows(run.system, db::Model(scene::out_of_plane_spec(s)),
@@ -545,14 +585,16 @@ integ::Summary write_spatial_run(const scene::Scene& s, const integ::Options& op
 
 }  // namespace
 
-integ::Summary write_run(const scene::Scene& s, const integ::Options& options,
+integ::Summary write_run(const scene::Scene& s, const integ::Options& scene_options,
                          const RunWriting& w) {
   if (s.is_spatial()) {
-    return write_spatial_run(s, options, w);
+    return write_spatial_run(s, scene_options, w);
   }
   const bool free_tip = s.tip.support == scene::Support::free;
   const dyn::BeamSystem system{db::Model(scene::model_spec(s))};
   const db::Model& model = system.model();
+  integ::Options options = scene_options;
+  options.target_dofs = tip_dofs(model);
   const la::Vector y0 = initial_deflection(s, model);
   const la::Vector v0 = la::zeros(model.n_dofs());
   const std::filesystem::path csv_path = w.dir / "history.csv";

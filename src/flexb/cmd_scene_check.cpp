@@ -95,9 +95,9 @@ step = "adaptive"       # "adaptive" (default: the jerk rule, App. C) | "constan
 dt = 1.0e-6             # s, the initial (adaptive, error) or fixed (constant) step; default min(1e-6, end - start)
 jerk_critical = 1.0e-5  # J_cr of the jerk rule (default 1e-5)                  App. C, Eq. (48)
 output_interval = 0.01  # s, a history row every 0.01 s (default 0: every step, see max_rows)
-method = "newmark"      # "newmark" (default; alpha 1/4, delta 1/2) | "generalized-alpha" | "radau-iia" (step error|constant)
+method = "newmark"      # "newmark" (default; alpha 1/4, delta 1/2) | "generalized-alpha" | "radau-iia" (step error|constant) | "auto" (step error)
 # rho_inf = 0.8         # spectral radius at infinity, [0, 1] (generalized-alpha only; default 0.8)
-# tolerance = 1.0e-4    # relative local error per step (step = "error" only; default 1e-4)
+# tolerance = 1.0e-4    # relative local error per step (step = "error" only; default 1e-4); with method = "auto" the tip-error target in m
 dt_floor = 0.0          # s, a smaller step is a step collapse (default 0: 1e-12 (end - start))
 max_steps = 10000000    # step attempts allowed (default 1e7)
 max_rows = 10000        # output_interval = 0: at most one row per (end - start)/max_rows (0: every step)
@@ -393,6 +393,13 @@ std::string checks_text(const scene::Scene& s, const Checks& c) {
   }
   if (c.estimate) {
     t += estimate_text(*c.estimate);
+    if (tm.method == scene::Method::automatic) {
+      t += "#   time.method = \"auto\" (tip-error target " + short_text(tm.tolerance) +
+           " m): " + std::string(integ::to_string(c.estimate->method)) +
+           ", step \"error\", relative tolerance " + short_text(c.estimate->tolerance) +
+           " (target / S, S = " + short_text(c.estimate->error_scale) +
+           " m the error rule's scale at the start), checked against a run at it / sqrt(10)\n";
+    }
   }
   const int columns = history_columns(s);
   t += "#   history.csv: about " + short_text(o.rows) + " rows, " +
@@ -423,6 +430,11 @@ out::Json checks_json(const Checks& c, const int columns) {
     j.set("steps_estimate", c.estimate->steps)
         .set("steps_estimate_exact", c.estimate->exact)
         .set("cpu_seconds_estimate", c.estimate->cpu_seconds);
+    if (c.estimate->error_scale > 0.0) {  // time.method = "auto": the choice (R-INT-23)
+      j.set("auto_method", std::string(integ::to_string(c.estimate->method)))
+          .set("auto_tolerance", c.estimate->tolerance)
+          .set("auto_error_scale", c.estimate->error_scale);
+    }
   }
   j.set("warnings", out::Json::strings(c.warnings));
   return j;

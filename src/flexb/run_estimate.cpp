@@ -45,12 +45,15 @@ double inverse_square_length(const db::Model& model, const double a, const doubl
 /// its initial state.
 integ::Summary probe_run(const scene::Scene& s, const dyn::BeamSystem& planar,
                          const integ::Options& probe) {
+  integ::Options o = probe;  // a tip-error target measures the tips, as in flexb run
   if (s.is_spatial()) {
     const SpatialRun run = spatial_run_of(s);
-    return integ::integrate(run.system, run.y0, la::zeros(run.system.n_dofs()), probe);
+    o.target_dofs = tip_dofs(run.system);
+    return integ::integrate(run.system, run.y0, la::zeros(run.system.n_dofs()), o);
   }
+  o.target_dofs = tip_dofs(planar.model());
   return integ::integrate(planar, initial_deflection(s, planar.model()),
-                          la::zeros(planar.model().n_dofs()), probe);
+                          la::zeros(planar.model().n_dofs()), o);
 }
 
 }  // namespace
@@ -79,6 +82,9 @@ RunEstimate estimate_run(const scene::Scene& s, const long probe_attempts) {
   e.probe_attempts = r.steps + r.rejected;
   e.probe_t = r.t_reached;
   e.probe_status = r.status;
+  e.method = r.method;
+  e.tolerance = r.tolerance;
+  e.error_scale = r.error_scale;
   const double per_attempt =
       e.probe_attempts > 0 ? r.cpu_seconds / static_cast<double>(e.probe_attempts) : 0.0;
   if (constant) {

@@ -85,11 +85,21 @@ void read_time(TableReader& r, const toml::table& t) {
            R"(time.step = "error" or "constant" with time.method = "radau-iia" (the jerk rule )"
            R"("adaptive", the default of time.step, is Newmark's))");
   }
+  if (tm.method == Method::automatic && tm.step != StepControl::error) {
+    r.fail("time.method", *t.get("method"), R"("auto")",
+           R"(time.step = "error" with time.method = "auto" (time.tolerance is then the )"
+           R"(tip-error target in m from which the method and its tolerance are chosen))");
+  }
   only_with("dt_floor", tm.step != StepControl::constant,
             R"(time.step is "adaptive" or "error" (a constant step has no floor))");
   tm.rho_inf = r.number_in(t, "time", "rho_inf", {0.0, 1.0, false, false, ""}, Time{}.rho_inf);
-  tm.tolerance =
-      r.number_in(t, "time", "tolerance", positive(1.0, "(relative)"), Time{}.tolerance);
+  tm.tolerance = tm.method == Method::automatic
+                     ? r.number_in(t, "time", "tolerance",
+                                   {kMinErrorTarget, kMaxErrorTarget, false, false,
+                                    "m (the tip-error target of time.method = \"auto\")"},
+                                   Time{}.tolerance)
+                     : r.number_in(t, "time", "tolerance", positive(1.0, "(relative)"),
+                                   Time{}.tolerance);
   tm.dt_floor = r.number_in(t, "time", "dt_floor",
                             {0.0, tm.dt, false, true, "s (below time.dt; 0: 1e-12 (end - start))"},
                             0.0);

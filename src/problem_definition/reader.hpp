@@ -86,9 +86,10 @@ inline constexpr Names<InitialShape, 1> kShapes{{{{"similarity-1", InitialShape:
 inline constexpr Names<StepControl, 3> kSteps{{{{"adaptive", StepControl::adaptive},
                                                  {"constant", StepControl::constant},
                                                  {"error", StepControl::error}}}};
-inline constexpr Names<Method, 3> kMethods{{{{"newmark", Method::newmark},
+inline constexpr Names<Method, 4> kMethods{{{{"newmark", Method::newmark},
                                               {"generalized-alpha", Method::generalized_alpha},
-                                              {"radau-iia", Method::radau_iia}}}};
+                                              {"radau-iia", Method::radau_iia},
+                                              {"auto", Method::automatic}}}};
 inline constexpr Names<Direction, 2> kDirections{
     {{{"extrusion", Direction::extrusion}, {"retraction", Direction::retraction}}}};
 inline constexpr Names<PipeSupports, 3> kPipeSupports{
@@ -146,6 +147,10 @@ inline constexpr double kMinLength = 1.0e-12;
 inline constexpr double kMaxSpeed = 1.0e4;      // m/s
 inline constexpr double kMaxAccel = 1.0e6;      // m/s²
 inline constexpr double kMaxTime = 1.0e6;       // s: 11.6 days of simulated time
+/// m: the tip-error target of time.method = "auto" (time.tolerance): from 1e-12 m (the
+/// round-off of a double over a tip deflection of about 1e-4 … 1 m) to 1 m.
+inline constexpr double kMinErrorTarget = 1.0e-12;
+inline constexpr double kMaxErrorTarget = 1.0;
 inline constexpr double kMaxSection = 10.0;     // m
 inline constexpr double kMaxU = 1.0e4;          // non-dimensional velocity
 inline constexpr double kMaxRhoA = 1.0e5;       // kg/m

@@ -221,8 +221,9 @@ struct Initial {
 /// time.step: the thesis's jerk rule ("adaptive"), a fixed step ("constant"), or local-error
 /// control with step rejection ("error", key added to the original ones).
 enum class StepControl { adaptive, constant, error };
-/// time.method (key added to the original ones): Newmark (1/4, 1/2) or generalised-α.
-enum class Method { newmark, generalized_alpha, radau_iia };
+/// time.method (key added to the original ones): Newmark (1/4, 1/2), generalised-α, Radau IIA,
+/// or "auto": the integration chooses the method for a tip-error target (time.tolerance, m).
+enum class Method { newmark, generalized_alpha, radau_iia, automatic };
 
 struct Time {
   double start = 0.0;            ///< s (key added to the original ones; required > 0 for parabolic)
@@ -234,7 +235,8 @@ struct Time {
   // Keys added to the original ones (interfaces/problem_definition.md):
   Method method = Method::newmark;
   double rho_inf = 0.8;          ///< ρ∞ of generalised-α, [0, 1] (only with that method)
-  double tolerance = 1.0e-4;     ///< relative local-error tolerance (only with step = "error")
+  double tolerance = 1.0e-4;     ///< relative local-error tolerance (only with step = "error");
+                                 ///< with method = "auto" the tip-error target, m
   double dt_floor = 0.0;         ///< s; a step below it is a step collapse; 0: 1e-12 (end − start)
   long max_steps = 10'000'000;   ///< step attempts allowed (budget), ≥ 1
   long max_rows = 10'000;        ///< with output_interval = 0: rows at most one per span/max_rows

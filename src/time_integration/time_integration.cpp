@@ -10,6 +10,7 @@
 #include "time_integration/run_core.hpp"
 #include "time_integration/step_control.hpp"
 #include "time_integration/stepper.hpp"
+#include "time_integration/target.hpp"
 
 #include <cmath>
 #include <algorithm>
@@ -83,6 +84,38 @@ void check_options(const Options& o) {
   require(o.max_steps >= 1, where, "max_steps", static_cast<double>(o.max_steps), "at least 1");
   require_non_negative(where, "max_wall_seconds", o.max_wall_seconds, "s");
   require_non_negative(where, "max_growth", o.max_growth);
+  require(std::isfinite(o.error_target) && o.error_target >= 0.0, where, "error_target",
+          o.error_target, "0 (off) or a finite error target > 0 in the DOFs' units");
+}
+
+TargetChoice choose_for_target(const double target, const double scale) {
+  constexpr std::string_view where = "integ::choose_for_target";
+  require(std::isfinite(target) && target > 0.0, where, "target", target,
+          "a finite error target > 0 in the DOFs' units");
+  require(std::isfinite(scale) && scale > 0.0, where, "scale", scale,
+          "a finite error scale S > 0 in the DOFs' units");
+  TargetChoice c;
+  c.tolerance =
+      kTargetCalibration * std::clamp(target / scale, kTargetRelativeMin, kTargetRelativeMax);
+  return c;
+}
+
+double error_scale(const dyn::SecondOrderSystem& system, const la::Vector& y0,
+                   const double t_start, const double t_end) {
+  constexpr std::string_view where = "integ::error_scale";
+  require(y0.size() == system.n_dofs() && y0.allFinite(), where, "y0.size()",
+          static_cast<double>(y0.size()),
+          "finite entries, as many as the system's DOFs " + std::to_string(system.n_dofs()));
+  require(std::isfinite(t_start) && std::isfinite(t_end) && t_end > t_start, where, "t_end",
+          t_end, "a finite time > t_start s");
+  double s = y0.size() > 0 ? y0.cwiseAbs().maxCoeff() : 0.0;
+  for (const double t : {t_start, t_end}) {
+    dyn::SystemMatrices m;
+    if (system.matrices(t, m).formed()) {
+      s = std::max(s, detail::static_deflection(m));
+    }
+  }
+  return s;
 }
 
 double estimated_steps(const Options& o) {
@@ -281,11 +314,11 @@ bool initial_acceleration(const dyn::SecondOrderSystem& system, const double t,
   return system.matrices(t, m).formed() && detail::equilibrium_acceleration(m, y, v, a);
 }
 
-Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
-                  const la::Vector& v0, const Options& options, const Sink& sink,
-                  const Observable& observable) {
-  check_options(options);
-  check_initial_state(system, y0, v0);
+namespace detail {
+
+Summary integrate_method(const dyn::SecondOrderSystem& system, const la::Vector& y0,
+                         const la::Vector& v0, const Options& options, const Sink& sink,
+                         const Observable& observable) {
   if (options.method == Method::radau_iia) {
     return detail::integrate_radau(system, y0, v0, options, sink, observable);
   }
@@ -304,6 +337,27 @@ Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
   const double observable_start = observable ? observable(run.current()) : 0.0;
   run.advance();
   return run.finish(observable, observable_start, cpu_start);
+}
+
+}  // namespace detail
+
+Summary integrate(const dyn::SecondOrderSystem& system, const la::Vector& y0,
+                  const la::Vector& v0, const Options& options, const Sink& sink,
+                  const Observable& observable) {
+  check_options(options);
+  check_initial_state(system, y0, v0);
+  if (options.error_target > 0.0) {  // method "auto" (R-INT-23)
+    for (const la::Index i : options.target_dofs) {
+      require(i >= 0 && i < system.n_dofs(), "integ::Options", "target_dofs", static_cast<double>(i),
+              "a DOF of the system, in [0, " + std::to_string(system.n_dofs()) + ")");
+    }
+    return detail::integrate_to_target(system, y0, v0, options, sink, observable);
+  }
+  Summary r = detail::integrate_method(system, y0, v0, options, sink, observable);
+  r.method = options.method;
+  r.control = options.control;
+  r.tolerance = options.control == StepControl::error ? options.tolerance : 0.0;
+  return r;
 }
 
 }  // namespace flexb::integ

@@ -48,6 +48,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace flexb::integ {
 
@@ -112,6 +113,14 @@ struct Options {
   long max_steps = 10'000'000;  ///< step attempts allowed (accepted + rejected), ≥ 1
   double max_wall_seconds = 0.0; ///< wall-clock budget of the run, s; 0 → none
   double max_growth = 0.0;       ///< bound on max‖Y‖∞/‖Y(t_0)‖∞; 0 → none (growth is physics)
+  /// Method "auto" (R-INT-23): > 0 an absolute error target for the DOFs `target_dofs`, in
+  /// their units (m for a tip deflection): integrate() chooses the method and the relative
+  /// tolerance itself (choose_for_target with the scale error_scale at the start) and checks
+  /// the run's global error against a run at its tolerance / √10 (Summary::target_runs,
+  /// target_estimate); `method`, `control` and `tolerance` are not used; 0 → off.
+  double error_target = 0.0;
+  /// The DOFs the error target measures (indices of the system's DOFs); empty: every DOF.
+  std::vector<la::Index> target_dofs;
 
   /// Asked before every step attempt; true stops the run with Status::interrupted at the last
   /// accepted state (e.g. a SIGINT seen by the caller). Empty: never asked.
@@ -163,7 +172,54 @@ struct Summary {
   double observable_end = 0.0;    ///< the observable at t_reached
   double growth = 1.0;        ///< max ‖Y‖∞ over the run / max(‖Y(t_start)‖∞, tiny): physics
   State final_state;          ///< the last accepted (finite) state
+  /// The method, control and relative tolerance the run used (with Options::error_target > 0
+  /// the chosen ones, else the options' own), and the scale S of the choice (0 without a target).
+  Method method = Method::newmark;
+  StepControl control = StepControl::constant;
+  double tolerance = 0.0;
+  double error_scale = 0.0;
+  /// With an error target: the runs made (the delivered one and its checks; cpu_seconds is
+  /// their sum) and the delivered run's estimated global error: r/(r − 1) (r = √10) times the
+  /// largest difference, over its rows and the target DOFs, from the run at its tolerance / r
+  /// (that run's rows interpolated by the quintic Hermite interpolant of Y, Ẏ, Ÿ). After the
+  /// last level (kTargetLevels) the estimate of the two finest runs; NaN when the check run did
+  /// not complete. 0 / 0 without a target.
+  int target_runs = 0;
+  double target_estimate = 0.0;
 };
+
+/// Method "auto": what integrate() runs for an absolute error target (R-INT-23).
+struct TargetChoice {
+  Method method = Method::radau_iia;
+  StepControl control = StepControl::error;
+  double tolerance = 0.0;  ///< the relative tolerance of the error rule
+};
+
+/// The smallest and largest error target relative to the scale, target / S, that method "auto"
+/// takes (the range of relative tolerances its calibration was measured on, docs/integrators.md).
+inline constexpr double kTargetRelativeMin = 1e-10;
+inline constexpr double kTargetRelativeMax = 1e-1;
+/// The calibration c of method "auto": tolerance = c · target / S (docs/integrators.md, the
+/// achieved error over the target on the Chapter 4 scenes).
+inline constexpr double kTargetCalibration = 1.0;
+/// Method "auto"'s check: a run is delivered when its estimated global error is at most
+/// kTargetAccept · target; otherwise the run at its tolerance / √10 is checked in turn, at most
+/// kTargetLevels times (the tolerance down by 10⁴; docs/integrators.md).
+inline constexpr double kTargetAccept = 3.0;
+inline constexpr int kTargetLevels = 8;
+
+/// The method and relative tolerance for an absolute error target (units of the DOFs) on a
+/// system whose error scale is `scale` (error_scale): Radau IIA's error rule at
+/// tolerance = kTargetCalibration · target / scale, the ratio target / scale clamped to
+/// [kTargetRelativeMin, kTargetRelativeMax] (docs/integrators.md: the evidence).
+/// Pre: target > 0 and scale > 0, both finite (InvalidArgument).
+[[nodiscard]] TargetChoice choose_for_target(double target, double scale);
+
+/// The error rules' scale S at the start of a run: max(‖y0‖∞, the static deflection ‖K⁻¹F‖∞ of
+/// the loading at t_start and at t_end) (R-INT-3). 0 when all three are 0.
+/// Pre: y0 of size system.n_dofs() with finite entries, t_end > t_start (InvalidArgument).
+[[nodiscard]] double error_scale(const dyn::SecondOrderSystem& system, const la::Vector& y0,
+                                 double t_start, double t_end);
 
 /// Pre-conditions of the options (InvalidArgument naming the option, its value, the range).
 void check_options(const Options& options);

@@ -41,7 +41,8 @@ integ::Method integrator_of(const Method m) {
     case Method::galpha_constant:
     case Method::galpha_error: return integ::Method::generalized_alpha;
     case Method::radau_constant:
-    case Method::radau_error: return integ::Method::radau_iia;
+    case Method::radau_error:
+    case Method::automatic: return integ::Method::radau_iia;
     case Method::newmark_constant:
     case Method::newmark_jerk:
     case Method::newmark_error:
@@ -168,6 +169,7 @@ std::string_view to_string(const Method method) {
     case Method::galpha_error: return "galpha-error";
     case Method::radau_constant: return "radau-constant";
     case Method::radau_error: return "radau-error";
+    case Method::automatic: return "auto";
     case Method::cvode_bdf: return "cvode-bdf";
     case Method::ida: return "ida";
   }
@@ -175,7 +177,9 @@ std::string_view to_string(const Method method) {
 }
 
 std::optional<Method> method_from_string(const std::string_view name) {
-  for (const auto& list : {std::span<const Method>(kMethods), std::span<const Method>(kPeers)}) {
+  constexpr std::array<Method, 1> kOptIn{Method::automatic};
+  for (const auto& list : {std::span<const Method>(kMethods), std::span<const Method>(kPeers),
+                           std::span<const Method>(kOptIn)}) {
     for (const Method m : list) {
       if (to_string(m) == name) {
         return m;
@@ -196,6 +200,9 @@ bool is_peer(const Method method) {
 std::string_view tolerance_kind(const Method method) {
   if (is_constant(method)) {
     return "dt";
+  }
+  if (method == Method::automatic) {
+    return "target";
   }
   return method == Method::newmark_jerk ? "J_cr" : "relative";
 }
@@ -261,6 +268,8 @@ std::vector<double> tolerances(const StudySpec& spec, const Method method,
       t.push_back(time_scale_s / (16.0 * std::pow(2.0, k)));
     } else if (method == Method::newmark_jerk) {
       t.push_back(spec.jerk_critical * std::pow(10.0, 2 - k));
+    } else if (method == Method::automatic) {
+      t.push_back(std::pow(10.0, -4 - k));
     } else {
       t.push_back(std::pow(10.0, -3 - k));
     }
@@ -293,6 +302,10 @@ integ::Options run_options(const StudySpec& spec, const Method method, const dou
     case Method::ida:
       o.control = integ::StepControl::error;
       o.tolerance = tolerance;
+      break;
+    case Method::automatic:
+      o.control = integ::StepControl::error;
+      o.error_target = tolerance;
       break;
   }
   return o;
@@ -595,8 +608,11 @@ Row study_row(const StudySpec& spec, const Meshes& meshes, const StudyResult& re
     row.estimated_error = NAN;
     return row;
   }
-  const Sampled s =
-      run_sampled(meshes[e], result.grid, run_options(spec, m, tol), spec.min_cpu_seconds);
+  integ::Options o = run_options(spec, m, tol);
+  if (m == Method::automatic) {  // the target measures what the study measures
+    o.target_dofs = meshes[e].measured;
+  }
+  const Sampled s = run_sampled(meshes[e], result.grid, o, spec.min_cpu_seconds);
   Row row = row_of(spec, result, m, e, tol, s, s.summary.status);
   row.estimated_error = s.summary.error_estimate;
   return row;

@@ -46,6 +46,9 @@ enum class Method {
   galpha_error,      ///< "galpha-error": generalised-α with the error control; relative tolerance
   radau_constant,    ///< "radau-constant": Radau IIA (order 5), constant Δt; tolerance = Δt (s)
   radau_error,       ///< "radau-error": Radau IIA with its error estimate; relative tolerance
+  /// "auto": method "auto" (integ::Options::error_target, R-INT-23); tolerance = the
+  /// error target, m. Not in the default study: run when asked for (flexb accuracy --methods).
+  automatic,
   cvode_bdf,         ///< "cvode-bdf": the peer SUNDIALS CVODE (BDF); relative tolerance
   ida,               ///< "ida": the peer SUNDIALS IDA (BDF); relative tolerance
 };
@@ -60,7 +63,7 @@ enum class Method {
 [[nodiscard]] std::span<const Method> peer_methods();
 /// Whether a method is a peer solver's.
 [[nodiscard]] bool is_peer(Method method);
-/// What the tolerance of a method is: "dt" (s), "J_cr" (m) or "relative".
+/// What the tolerance of a method is: "dt" (s), "J_cr" (m), "target" (m: "auto") or "relative".
 [[nodiscard]] std::string_view tolerance_kind(Method method);
 
 /// Y(t_start) of the model of a given element count (Ẏ(t_start) = 0).
@@ -196,8 +199,8 @@ void check_spec(const StudySpec& spec);
 [[nodiscard]] db::ModelSpec with_elements(const db::ModelSpec& spec, int n);
 
 /// The tolerances of a method in a study (descending accuracy cost: coarse first).
-/// constant: Δt = T / (16·2^k); jerk: J_cr·10^(2−k); error control and peers: 10^(−3−k),
-/// k = k0 … k0 + tolerances − 1 (k0 = tolerance_offset).
+/// constant: Δt = T / (16·2^k); jerk: J_cr·10^(2−k); error control and peers: 10^(−3−k);
+/// "auto": the targets 10^(−4−k) m; k = k0 … k0 + tolerances − 1 (k0 = tolerance_offset).
 [[nodiscard]] std::vector<double> tolerances(const StudySpec& spec, Method method,
                                              double time_scale);
 

@@ -640,6 +640,65 @@ TEST(FlexbRun, TimeMethodRadauIIA) {
   }
 }
 
+// @req R-INT-23
+// time.method = "auto" (the reader's rules): it reads with step = "error", time.tolerance then
+// a tip-error target in m in [1e-12, 1] (a relative tolerance's range (0, 1] does not apply),
+// and is written back by the resolved TOML; without step = "error" it is refused naming
+// time.method at its line, a target outside its range naming time.tolerance.
+TEST(FlexbRun, TimeMethodAutoReaderRules) {
+  namespace sc = flexb::scene;
+  const std::string base =
+      "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n[axial]\nprofile = \"polynomial\"\nL0 = "
+      "1.0\n[time]\nend = 1.0\n";
+  const sc::Scene e = sc::read_scene(
+      base + "step = \"error\"\ntolerance = 1e-7\nmethod = \"auto\"\n", "auto.toml");
+  EXPECT_EQ(e.time->method, sc::Method::automatic);
+  EXPECT_EQ(e.time->tolerance, 1e-7);
+  const sc::Scene back = sc::read_scene(sc::resolved_toml(e), "back.toml");
+  EXPECT_EQ(back.time->method, sc::Method::automatic);
+  EXPECT_EQ(back.time->tolerance, 1e-7);
+  EXPECT_STREQ(sc::to_string(sc::Method::automatic), "auto");
+  const auto refused = [&](const std::string& extra, const std::string& key, const int line) {
+    try {
+      (void)sc::read_scene(base + extra, "bad.toml");
+      ADD_FAILURE() << "accepted: " << extra;
+    } catch (const sc::SceneError& err) {
+      EXPECT_EQ(err.key(), key) << err.what();
+      EXPECT_EQ(err.line(), line) << err.what();
+    }
+  };
+  refused("method = \"auto\"\n", "time.method", 10);  // the default step = "adaptive"
+  refused("step = \"constant\"\nmethod = \"auto\"\n", "time.method", 11);
+  refused("step = \"error\"\nmethod = \"auto\"\ntolerance = 2.0\n", "time.tolerance", 12);
+  refused("step = \"error\"\nmethod = \"auto\"\ntolerance = 1e-13\n", "time.tolerance", 12);
+}
+
+// @req R-INT-23
+// A run with time.method = "auto" (test case 1, 20 ms): summary.json names the method and the
+// relative tolerance chosen (target / S with S = 3 × 0.024 / (2 × 0.525) m, the tip slope of the
+// initial shape, times the calibration), the request, the target, the check runs and that the
+// estimate met the target (docs/outputs.md).
+TEST(FlexbRun, TimeMethodAutoSummary) {
+  const fs::path dir = test_dir("auto-method");
+  const fs::path scene = scene_copy(dir, "ch4-yuh-young-tc1.toml",
+                                    {{"end", "0.02"},
+                                     {"step", "\"error\""},
+                                     {"tolerance", "1.0e-6"},
+                                     {"method", "\"auto\""}});
+  const auto r = run_flexb({"run", scene.string(), "--out", (dir / "out").string(), "-q"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  EXPECT_EQ(json_string(summary, "method"), "radau-iia");
+  EXPECT_EQ(json_string(summary, "method_requested"), "auto");
+  EXPECT_EQ(json_string(summary, "step_control"), "error");
+  EXPECT_EQ(json_number(summary, "error_target"), 1e-6);
+  const double scale = 1.5 * 0.024 / 0.525;
+  EXPECT_NEAR(json_number(summary, "error_scale"), scale, 1e-12);
+  EXPECT_GE(json_number(summary, "target_runs"), 2.0);
+  EXPECT_LE(json_number(summary, "target_estimate"), 3e-6);
+  EXPECT_TRUE(contains(summary, "\"target_met\": true")) << summary;
+}
+
 // @req R-CLI-11 R-CLI-8
 // A run with the error-controlled step and generalised-α: the summary names both, and every
 // accepted step's estimate is within the tolerance (the control rejects the others).
