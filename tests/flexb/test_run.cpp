@@ -50,6 +50,11 @@ using flexb::testing::run_flexb;
 using flexb::testing::slurp;
 
 namespace {
+/// A two-element beam of constant length over 1 s: the scene the reader's [time] rules are
+/// tried on, its [time] table last (line 9 its first key).
+constexpr const char* kTwoElementScene =
+    "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n[axial]\nprofile = \"polynomial\"\nL0 = "
+    "1.0\n[time]\nend = 1.0\n";
 
 /// A fresh directory for one test.
 const flexb::testing::TestDirs test_dir{"test_run"};
@@ -575,9 +580,7 @@ TEST(FlexbRun, BadInputExitsTwo) {
 // where they would be ignored.
 TEST(FlexbRun, TimeKeysOfTheIntegrator) {
   namespace sc = flexb::scene;
-  const std::string base =
-      "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n[axial]\nprofile = \"polynomial\"\nL0 = "
-      "1.0\n[time]\nend = 1.0\n";
+  const std::string base = kTwoElementScene;
   const sc::Scene d = sc::read_scene(base, "default.toml");
   EXPECT_EQ(d.time->method, sc::Method::newmark);
   EXPECT_EQ(d.time->step, sc::StepControl::adaptive);
@@ -623,9 +626,7 @@ TEST(FlexbRun, TimeKeysOfTheIntegrator) {
 // naming time.method at its line.
 TEST(FlexbRun, TimeMethodRadauIIA) {
   namespace sc = flexb::scene;
-  const std::string base =
-      "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n[axial]\nprofile = \"polynomial\"\nL0 = "
-      "1.0\n[time]\nend = 1.0\n";
+  const std::string base = kTwoElementScene;
   const sc::Scene e = sc::read_scene(
       base + "step = \"error\"\ntolerance = 1e-8\nmethod = \"radau-iia\"\n", "radau.toml");
   EXPECT_EQ(e.time->method, sc::Method::radau_iia);
@@ -647,9 +648,7 @@ TEST(FlexbRun, TimeMethodRadauIIA) {
 // time.method at its line, a target outside its range naming time.tolerance.
 TEST(FlexbRun, TimeMethodAutoReaderRules) {
   namespace sc = flexb::scene;
-  const std::string base =
-      "[beam]\nrho_A = 1.0\nEI = 1.0\nelements = 2\n[axial]\nprofile = \"polynomial\"\nL0 = "
-      "1.0\n[time]\nend = 1.0\n";
+  const std::string base = kTwoElementScene;
   const sc::Scene e = sc::read_scene(
       base + "step = \"error\"\ntolerance = 1e-7\nmethod = \"auto\"\n", "auto.toml");
   EXPECT_EQ(e.time->method, sc::Method::automatic);

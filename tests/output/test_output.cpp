@@ -163,6 +163,17 @@ TEST(CsvWriter, StreamsRowsWithQuoting) {
 }
 
 namespace {
+/// Marsaglia's xorshift64 (2003): random bit patterns, every exponent and sign of a double.
+struct XorShift {
+  std::uint64_t state;
+  std::uint64_t operator()() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  }
+};
+
 /// The reference: std::to_chars's plain shortest form (libstdc++'s Ryu), which flexb wrote
 /// before its own layout of Dragonbox's digits (src/output/shortest.cpp).
 std::string to_chars_text(const double x) {
@@ -179,13 +190,7 @@ std::string to_chars_text(const double x) {
 // both signs) and values of the history's kind (k·1e-4 s, L(t), integers, powers of ten), six
 // to a row. Exact: both are the unique shortest round-trip digits in the same layout.
 TEST(CsvWriter, BufferedRowsAreByteForByteTheFormattedValues) {
-  std::uint64_t state = 0x2545F4914F6CDD1DULL;
-  const auto next_bits = [&state] {
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return state;
-  };
+  XorShift next_bits{0x2545F4914F6CDD1DULL};
   std::ostringstream s;
   out::CsvWriter w(s, {"a", "b", "c", "d", "e", "f"});
   std::string expected = "a,b,c,d,e,f\n";
@@ -217,13 +222,7 @@ TEST(CsvWriter, BufferedRowsAreByteForByteTheFormattedValues) {
 // zeros, three-digit exponents) and the extremes. Exact: the same shortest digits, the same
 // choice of form (the shorter, fixed on a tie).
 TEST(FormatDouble, IsStdToCharsTextForEveryKindOfDouble) {
-  std::uint64_t state = 0x9E3779B97F4A7C15ULL;
-  const auto next_bits = [&state] {
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return state;
-  };
+  XorShift next_bits{0x9E3779B97F4A7C15ULL};
   std::vector<double> xs{0.0, -0.0, 4.9406564584124654e-324, 2.2250738585072014e-308,
                          1.7976931348623157e308, 1e22, 1e23, 123456789012345678.0, 0.1, 0.3,
                          1e-5, 1e-4, 1.5e-4, 100000.0, 10000.0, 12345.0, 1234567.0,
