@@ -160,6 +160,10 @@ def loci(header, rows, fig, opts):
         ax.grid(True, alpha=0.3)
 
 
+# The peer solvers' curves of a work-precision plot: colour and (open) marker.
+PEERS = {"cvode-bdf": ("black", "o"), "ida": ("dimgrey", "s")}
+
+
 def work_precision(header, rows, fig):
     """One panel per element count (2 x 2 for four), one curve per method (the peer solvers
     dashed); the tolerance sequence runs along each curve. Rows without a positive finite error or CPU time (a run
@@ -185,7 +189,7 @@ def work_precision(header, rows, fig):
             except ValueError:
                 pass
     counts = sorted(panels)
-    methods = sorted({m for p in panels.values() for m in p})
+    methods = sorted({m for p in panels.values() for m in p}, key=lambda m: (m in PEERS, m))
     colours = {m: f"C{i}" for i, m in enumerate(methods)}
     markers = {m: "osD^v<>ph"[i % 9] for i, m in enumerate(methods)}
     cols = 1 if len(counts) == 1 else 2
@@ -197,10 +201,15 @@ def work_precision(header, rows, fig):
         for m in methods:
             pts = panels[n].get(m)
             if pts:
-                # The peer solvers (flexb accuracy --peers: SUNDIALS CVODE, IDA) dashed.
-                peer = m in ("cvode-bdf", "ida")
-                ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker=markers[m],
-                          color=colours[m], markersize=4, linestyle="--" if peer else "-",
+                # The peer solvers (flexb accuracy --peers: SUNDIALS CVODE, IDA) dashed, in
+                # black and grey with open markers, drawn over flexb's curves.
+                peer = PEERS.get(m)
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts],
+                          marker=peer[1] if peer else markers[m],
+                          color=peer[0] if peer else colours[m],
+                          markersize=5 if peer else 4, linestyle="--" if peer else "-",
+                          linewidth=1.8 if peer else 1.2, zorder=3 if peer else 2,
+                          markerfacecolor="none" if peer else None,
                           label=m + " (SUNDIALS)" if peer else m)
         if n in floors and floors[n] > 0 and math.isfinite(floors[n]):
             ax.axhline(floors[n], color="grey", linestyle="--", linewidth=1,

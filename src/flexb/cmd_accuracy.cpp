@@ -377,7 +377,8 @@ Registration register_accuracy(CLI::App& app) {
                              "radau-error", "auto"}));
   cmd->add_option("--rho-inf", opts->rho_infinity, "rho_infinity of generalised-alpha (default 0.8)")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--tolerances", opts->tolerances, "Tolerances per method (default 6, >= 5)")
+  cmd->add_option("--tolerances", opts->tolerances, "Tolerances per method (default 6, >= 5; the peers of --peers run 2 more, two "
+                  "decades tighter: 1e-3 ... 1e-10 by default)")
       ->check(CLI::Range(5, 30));
   cmd->add_option("--reference-steps", opts->reference_steps,
                   "Steps of the finest time reference per time scale min(T_1, L/|dL/dt|) (default 4096, >= 64)")
@@ -394,7 +395,10 @@ Registration register_accuracy(CLI::App& app) {
   cmd->add_flag("--peers", opts->peers,
                 "Also run the peer solvers SUNDIALS CVODE (BDF) and IDA on the same systems "
                 "(methods cvode-bdf, ida) and print the cheapest flexb method's CPU over theirs "
-                "at each time error reached (needs a build with libsundials-dev; exit 2 without)");
+                "at each time error reached (needs a build with libsundials-dev; exit 2 without). "
+                "Their relative tolerances run two decades beyond flexb's; to reach 1e-9 m on "
+                "test case 1 add --tolerances 7 --reference-steps 8192 (the reference's "
+                "uncertainty, time_references[].uncertainty_m in the JSON, then about 2e-11 m)");
   opts->analysis.add_to(
       *cmd, "The plot (drawn unless --no-plot) into FILE, relative to --out unless absolute "
             "(default work-precision.png)");

@@ -30,6 +30,9 @@ constexpr std::array<Method, 7> kMethods{Method::newmark_constant, Method::newma
                                          Method::radau_error};
 constexpr std::array<Method, 2> kPeers{Method::cvode_bdf, Method::ida};
 
+/// The peers' tolerance ladder runs this many decades beyond flexb's (tolerances()).
+constexpr int kPeerExtra = 2;
+
 bool is_constant(const Method m) {
   return m == Method::newmark_constant || m == Method::galpha_constant ||
          m == Method::radau_constant;
@@ -263,7 +266,11 @@ db::ModelSpec with_elements(const db::ModelSpec& spec, const int n) {
 std::vector<double> tolerances(const StudySpec& spec, const Method method,
                                const double time_scale_s) {
   std::vector<double> t;
-  for (int k = spec.tolerance_offset; k < spec.tolerance_offset + spec.tolerances; ++k) {
+  // A peer's error per unit of tolerance is about ten times Radau IIA's (measured on test
+  // case 1: CVODE 1.1e-8 m, Radau IIA 1.6e-9 m at 1e-8), so its ladder runs kPeerExtra decades
+  // further, to bracket the time errors flexb's error controls reach.
+  const int last = spec.tolerance_offset + spec.tolerances + (is_peer(method) ? kPeerExtra : 0);
+  for (int k = spec.tolerance_offset; k < last; ++k) {
     if (is_constant(method)) {
       t.push_back(time_scale_s / (16.0 * std::pow(2.0, k)));
     } else if (method == Method::newmark_jerk) {

@@ -106,7 +106,7 @@ struct StudySpec {
   double rho_infinity = 0.8;         ///< ρ∞ of the generalised-α methods, [0, 1]
   double initial_dt = 1e-6;          ///< first step of the adaptive controls, > 0
   double jerk_critical = 1e-5;       ///< J_cr at the centre of the jerk sequence (the scene's), > 0
-  int tolerances = 6;                ///< tolerances per method, ≥ 5 (R-ACC-1)
+  int tolerances = 6;                ///< tolerances per method, ≥ 5 (R-ACC-1); a peer runs 2 more
   /// First index k0 of the tolerance sequences (see tolerances()): negative starts coarser,
   /// positive finer; |k0| ≤ 10.
   int tolerance_offset = 0;
@@ -200,7 +200,9 @@ void check_spec(const StudySpec& spec);
 
 /// The tolerances of a method in a study (descending accuracy cost: coarse first).
 /// constant: Δt = T / (16·2^k); jerk: J_cr·10^(2−k); error control and peers: 10^(−3−k);
-/// "auto": the targets 10^(−4−k) m; k = k0 … k0 + tolerances − 1 (k0 = tolerance_offset).
+/// "auto": the targets 10^(−4−k) m; k = k0 … k0 + tolerances − 1 (k0 = tolerance_offset),
+/// for a peer two decades further, k = k0 … k0 + tolerances + 1 (a BDF code's error per unit
+/// of tolerance is about ten times Radau IIA's: its ladder brackets the errors flexb reaches).
 [[nodiscard]] std::vector<double> tolerances(const StudySpec& spec, Method method,
                                              double time_scale);
 

@@ -321,8 +321,10 @@ TEST(WorkPrecision, CheapestConstantStepAtEqualAccuracy) {
   EXPECT_TRUE(std::isnan(wp::cpu_versus_constant(r, failed)));
 }
 
-// @req R-ACC-1 R-ACC-3
-// Names, tolerance sequences and run options.
+// @req R-ACC-1 R-ACC-3 R-ACC-5
+// Names, tolerance sequences and run options. A peer's relative tolerances run two decades
+// beyond the error controls' (R-ACC-5: 5 tolerances 1e-3 … 1e-7 for flexb, 7 to 1e-9 for
+// the peers; tolerances() needs no SUNDIALS).
 TEST(WorkPrecision, MethodsTolerancesAndOptions) {
   for (const wp::Method m : wp::all_methods()) {
     EXPECT_EQ(wp::method_from_string(wp::to_string(m)), m);
@@ -341,6 +343,12 @@ TEST(WorkPrecision, MethodsTolerancesAndOptions) {
   auto rel = wp::tolerances(s, wp::Method::newmark_error, 0.16);
   EXPECT_TRUE(near(rel[0], 1e-3, 1e-15));
   EXPECT_TRUE(near(rel[4], 1e-7, 1e-15));
+  for (const wp::Method p : wp::peer_methods()) {
+    const auto peer = wp::tolerances(s, p, 0.16);
+    ASSERT_EQ(peer.size(), 7U) << wp::to_string(p);
+    EXPECT_TRUE(near(peer[0], 1e-3, 1e-15)) << wp::to_string(p);
+    EXPECT_TRUE(near(peer[6], 1e-9, 1e-15)) << wp::to_string(p);
+  }
   wp::StudySpec coarser = s;
   coarser.tolerance_offset = -1;
   rel = wp::tolerances(coarser, wp::Method::newmark_error, 0.16);
@@ -526,17 +534,18 @@ TEST(WorkPrecision, ProgressCountsTheRunsAsTheResultDoes) {
 #if FLEXB_TEST_PEERS  // built with SUNDIALS
 // @req R-ACC-5
 // The peers in the study (test case 1 undamped from its first mode, 2 elements, 0.03 s;
-// Radau IIA's error rule, CVODE and IDA at tolerances 1e-4 … 1e-8; a fine time reference,
+// Radau IIA's error rule at tolerances 1e-4 … 1e-8, CVODE and IDA over their ladder two
+// decades longer, 1e-4 … 1e-10 (tolerances()); a fine time reference,
 // 8192 steps per time scale, uncertainty 1.0e-9 m): the same systems, initial states and
 // output grid as flexb's runs, so every peer row is measured against the same references.
 // Each run completes; CVODE's and IDA's time errors fall with the tolerance wherever they
 // exceed 10× the reference's uncertainty (the resolvable range, as for flexb's methods;
-// measured CVODE 1.0e-6 … 5.2e-10 m, IDA 1.1e-6 … 2.9e-10 m); at the finest tolerance each
-// of the three agrees with the time reference R_n to within the reference's own tolerance
-// (its uncertainty plus the run's error at 1e-8: 1e-8 × 0.024 m × 10, a BDF run's global error
-// being a small multiple of its tolerance; measured 5.2e-10, 2.9e-10, Radau 5.3e-10 m): flexb
-// and the peers agree on the reference. The CSV names the peers; the equal-accuracy ratio of
-// flexb over CVODE exists at some time error.
+// measured CVODE 1.0e-6 … 5.2e-10 m, IDA 1.1e-6 … 2.9e-10 m at 1e-4 … 1e-8); at the finest
+// tolerance each of the three agrees with the time reference R_n to within the reference's own
+// tolerance (its uncertainty plus the run's error at 1e-8: 1e-8 × 0.024 m × 10, a BDF run's
+// global error being a small multiple of its tolerance; the peers' finest is 1e-10, so their
+// bound is looser still): flexb and the peers agree on the reference. The CSV names the peers;
+// the equal-accuracy ratio of flexb over CVODE exists at some time error.
 TEST(WorkPrecision, PeersRunOnTheSameSystems) {
   wp::StudySpec spec = tc1(0.03, {2});
   spec.methods = {wp::Method::radau_error, wp::Method::cvode_bdf, wp::Method::ida};
@@ -544,12 +553,14 @@ TEST(WorkPrecision, PeersRunOnTheSameSystems) {
   spec.reference_steps_per_period = 8192;
   const wp::StudyResult r = wp::run_study(spec);
   ASSERT_FALSE(r.reference_failed) << r.message;
-  ASSERT_EQ(r.rows.size(), 15U);
+  ASSERT_EQ(r.rows.size(), 19U);
   const double uncertainty = r.references[0].uncertainty;
   const double bound = uncertainty + 1e-8 * 0.024 * 10.0;
   for (const wp::Method m : {wp::Method::radau_error, wp::Method::cvode_bdf, wp::Method::ida}) {
     const std::vector<const wp::Row*> rows = rows_of(r, m, 2);
-    ASSERT_EQ(rows.size(), 5U);
+    ASSERT_EQ(rows.size(), wp::is_peer(m) ? 7U : 5U) << wp::to_string(m);
+    EXPECT_NEAR(rows.back()->tolerance, wp::is_peer(m) ? 1e-10 : 1e-8, 1e-20)
+        << wp::to_string(m);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       ASSERT_EQ(rows[i]->status, flexb::integ::Status::completed) << wp::to_string(m);
       if (i > 0 && rows[i - 1]->time_error > 10.0 * uncertainty && wp::is_peer(m)) {
