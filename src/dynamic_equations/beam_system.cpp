@@ -226,16 +226,33 @@ FormedTerms damping_coefficients(const db::Model& model, const double L,
   return f;
 }
 
-/// Adds the rotation terms of one element (k_eq gains k5 − k3, F gains r_eq; Ch. 6 about Z).
+/// global += element at dofs: one 4×4 block when the DOFs are consecutive and free (every
+/// element but those at a constraint), else la::scatter_add.
+void scatter(la::Matrix& global, const la::Matrix4& element, const std::array<la::Index, 4>& dofs) {
+  const la::Index d0 = dofs[0];
+  if (d0 >= 0 && dofs[1] == d0 + 1 && dofs[2] == d0 + 2 && dofs[3] == d0 + 3) {
+    global.block<4, 4>(d0, d0) += element;
+  } else {
+    la::scatter_add(global, element, dofs);
+  }
+}
+/// The same in band storage: each entry gains the same term, so the sums are the dense ones.
+void scatter(la::BandMatrix& global, const la::Matrix4& element,
+             const std::array<la::Index, 4>& dofs) {
+  global.scatter_add(element, dofs);
+}
+
+/// Adds the rotation terms of one element (k_eq gains k5 − k3, F gains r_eq; Ch. 6 about Z)
+/// into sys (SystemMatrices or BandedSystemMatrices).
+template <class Sys>
 void add_rotation(const db::Model& model, const int e, const db::AxialState& s,
                   const db::RotationState& r, const elem::ElementTerms& terms,
-                  const la::Matrix4& m, const std::array<la::Index, 4>& dofs,
-                  SystemMatrices& sys) {
+                  const la::Matrix4& m, const std::array<la::Index, 4>& dofs, Sys& sys) {
   elem::PlanarRotationTerms rt;
   elem::planar_rotation_terms(model.kinematics(e, s), model.properties(e), terms,
                               model.planar_rotation(e, s, r), m, rt);
   const la::Matrix4 k_rot = rt.k5 - rt.k3;
-  la::scatter_add(sys.K, k_rot, dofs);
+  scatter(sys.K, k_rot, dofs);
   for (std::size_t j = 0; j < 4; ++j) {
     if (dofs[j] >= 0) {
       sys.F(dofs[j]) += rt.r_eq(static_cast<la::Index>(j));
@@ -251,14 +268,28 @@ void count_terms(const elem::ElementTerms& terms, FormedTerms& formed) {
       (terms.tip_mass_at_right_node || (terms.axial_load && terms.tip_mass > 0.0)) ? 1 : 0;
 }
 
-/// global += element at dofs: one 4×4 block when the DOFs are consecutive and free (every
-/// element but those at a constraint), else la::scatter_add.
-void scatter(la::Matrix& global, const la::Matrix4& element, const std::array<la::Index, 4>& dofs) {
-  const la::Index d0 = dofs[0];
-  if (d0 >= 0 && dofs[1] == d0 + 1 && dofs[2] == d0 + 2 && dofs[3] == d0 + 3) {
-    global.block<4, 4>(d0, d0) += element;
-  } else {
-    la::scatter_add(global, element, dofs);
+/// The step's three matrices of every element into sys (SystemMatrices or
+/// BandedSystemMatrices, cleared): elem::step_matrices per element (the general path's to
+/// round-off, M bit for bit), a block add per element (speed, NFR-INT-1).
+template <class Sys>
+void assemble_into(const db::Model& model, const db::AxialState& s, const db::RotationState& r,
+                   const std::vector<std::array<la::Index, 4>>& dofs, FormedTerms& formed,
+                   Sys& sys) {
+  const bool rotating = model.effects().rotation;
+  elem::StepMatrices em;
+  for (int e = 0; e < model.n_elements(); ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    const elem::ElementTerms terms = model.terms(e, s.L_ddot);
+    elem::step_matrices(model.kinematics(e, s), model.properties(e), terms, formed.alpha_c,
+                        formed.beta_c, em);
+    count_terms(terms, formed);
+    scatter(sys.M, em.m, dofs[ue]);
+    scatter(sys.C, em.c, dofs[ue]);
+    scatter(sys.K, em.k_eq, dofs[ue]);
+    if (rotating) {  // only when the scene rotates (a zero rotation forms nothing)
+      add_rotation(model, e, s, r, terms, em.m, dofs[ue], sys);
+      ++formed.rotation_elements;
+    }
   }
 }
 
@@ -337,6 +368,16 @@ BeamSystem::BeamSystem(db::Model model, DistributedLoad load)
 }
 
 FormResult BeamSystem::matrices(const double t, SystemMatrices& out) const {
+  return form(t, &out, nullptr);
+}
+
+FormResult BeamSystem::banded_matrices(const double t, BandedSystemMatrices& out) const {
+  return form(t, nullptr, &out);
+}
+
+FormResult BeamSystem::form(const double t, SystemMatrices* dense,
+                            BandedSystemMatrices* banded) const {
+  FLEXB_ASSERT((dense == nullptr) != (banded == nullptr));  // one of the two, from the callers
   const db::AxialState state = model_.axial_state(t);
   for (const db::RegionSpec& r : model_.regions()) {
     // A region shortening as L grows (a nested beam's left part, L_B − L − L_E, (4.12)) has no
@@ -348,16 +389,20 @@ FormResult BeamSystem::matrices(const double t, SystemMatrices& out) const {
               "part's length L_B - L - L_E, Eq. (4.12), fell to 0)"};
     }
   }
-  const FormedTerms f = assemble_impl(state, model_.rotation_state(t), true, &out, nullptr);
+  const db::RotationState rotation = model_.rotation_state(t);
+  const FormedTerms f = dense != nullptr
+                            ? assemble_impl(state, rotation, true, dense, nullptr)
+                            : assemble_banded(state, rotation, *banded);
   if (f.status != la::Status::success) {
     return {FormStatus::numerical_failure,
             "the eigen-solve for the Rayleigh damping C_p (omega_1, omega_2 at L(t)) failed"};
   }
+  la::Vector& F = dense != nullptr ? dense->F : banded->F;
   if (has_load_vector(model_)) {
-    add_load_vector(model_, t, state, out.F);  // Sec. 4.3: loads and fields, when present
+    add_load_vector(model_, t, state, F);  // Sec. 4.3: loads and fields, when present
   }
   if (load_.present()) {
-    add_distributed_load(model_, load_, t, state, out.F);  // the caller's, when given
+    add_distributed_load(model_, load_, t, state, F);  // the caller's, when given
   }
   return {};
 }
@@ -384,24 +429,33 @@ FormedTerms BeamSystem::assemble_parts(const db::AxialState& s, const bool const
 void BeamSystem::assemble_system(const db::AxialState& s, const db::RotationState& r,
                                  const std::vector<std::array<la::Index, 4>>& dofs,
                                  FormedTerms& formed, SystemMatrices& sys) const {
-  // Speed (NFR-INT-1): the step's three matrices in one pass per element (elem::step_matrices;
-  // the general path's to round-off, M bit for bit), a block add per element.
-  const bool rotating = model_.effects().rotation;
-  elem::StepMatrices em;
-  for (int e = 0; e < model_.n_elements(); ++e) {
-    const auto ue = static_cast<std::size_t>(e);
-    const elem::ElementTerms terms = model_.terms(e, s.L_ddot);
-    elem::step_matrices(model_.kinematics(e, s), model_.properties(e), terms, formed.alpha_c,
-                        formed.beta_c, em);
-    count_terms(terms, formed);
-    scatter(sys.M, em.m, dofs[ue]);
-    scatter(sys.C, em.c, dofs[ue]);
-    scatter(sys.K, em.k_eq, dofs[ue]);
-    if (rotating) {  // only when the scene rotates (a zero rotation forms nothing)
-      add_rotation(model_, e, s, r, terms, em.m, dofs[ue], sys);
-      ++formed.rotation_elements;
+  assemble_into(model_, s, r, dofs, formed, sys);
+}
+
+FormedTerms BeamSystem::assemble_banded(const db::AxialState& s, const db::RotationState& r,
+                                        BandedSystemMatrices& out) const {
+  require_finite("BeamSystem::assemble", "L", s.L);
+  require_finite("BeamSystem::assemble", "L_dot", s.L_dot);
+  require_finite("BeamSystem::assemble", "L_ddot", s.L_ddot);
+  const la::Index n = model_.n_dofs();
+  for (la::BandMatrix* a : {&out.M, &out.C, &out.K}) {
+    if (a->size() == n && a->bandwidth() == bandwidth_) {
+      a->set_zero();  // (2b + 1)·n doubles, contiguous
+    } else {
+      a->resize(n, bandwidth_);
     }
   }
+  out.F.resize(n);
+  out.F.setZero();
+  FormedTerms formed;
+  if (model_.effects().physical_damping) {
+    formed = damping_coefficients(model_, s.L, omega_reference_);
+    if (formed.status != la::Status::success) {
+      return formed;
+    }
+  }
+  assemble_into(model_, s, r, free_dofs_, formed, out);
+  return formed;
 }
 
 FormedTerms BeamSystem::assemble_impl(const db::AxialState& s, const db::RotationState& r,

@@ -90,6 +90,12 @@ public:
   [[nodiscard]] FormResult matrices(double t, SystemMatrices& out) const override;
   /// The largest distance |i − j| of two free DOFs of one element (the assembly's band).
   [[nodiscard]] la::Index bandwidth() const override { return bandwidth_; }
+  /// True: banded_matrices() assembles into band storage directly.
+  [[nodiscard]] bool forms_banded() const override { return true; }
+  /// As matrices(t), M, C, K assembled into band storage of half-bandwidth bandwidth() (the
+  /// same sums in the same order: bit for bit matrices()'s entries). Pre and status as
+  /// matrices().
+  [[nodiscard]] FormResult banded_matrices(double t, BandedSystemMatrices& out) const override;
 
   /// As matrices(), at a given axial state (frozen instant), over the free DOFs; a rotation is
   /// frozen at the model's frozen_rotation() (F then holds its r_eq at ω̇ = 0).
@@ -106,6 +112,11 @@ public:
   FormedTerms assemble_parts(const db::AxialState& s, bool constrained, SystemParts& out) const;
 
 private:
+  /// matrices() (dense) or banded_matrices() (banded): exactly one of the two is given.
+  FormResult form(double t, SystemMatrices* dense, BandedSystemMatrices* banded) const;
+  /// As assemble(s, r, ·) into band storage over the free DOFs.
+  FormedTerms assemble_banded(const db::AxialState& s, const db::RotationState& r,
+                              BandedSystemMatrices& out) const;
   FormedTerms assemble_impl(const db::AxialState& s, const db::RotationState& r,
                             bool constrained, SystemMatrices* sys, SystemParts* parts) const;
   /// The system matrices alone (assemble_impl without parts), over the DOFs dofs.

@@ -6,6 +6,7 @@
 // stability analysis (Ch. 5) see a model only through this interface.
 #pragma once
 
+#include "contracts/contracts.hpp"
 #include "linear_algebra/linear_algebra.hpp"
 
 namespace flexb::dyn {
@@ -22,6 +23,17 @@ struct SystemMatrices {
   /// fifth of a 64-element step). −1 (the default): not known, the next forming clears all.
   /// A caller that writes outside the band sets it to −1.
   la::Index band = -1;
+};
+
+/// The system matrices at one instant in band storage (la::BandMatrix of the system's
+/// half-bandwidth, SecondOrderSystem::bandwidth()): the same M, C, K, F as SystemMatrices, each
+/// column's band contiguous (NFR-INT-4: a dense n×n matrix of a fine mesh is mostly zeros, and
+/// its columns' bands lie n doubles apart).
+struct BandedSystemMatrices {
+  la::BandMatrix M;  ///< mass
+  la::BandMatrix C;  ///< equivalent damping
+  la::BandMatrix K;  ///< equivalent stiffness
+  la::Vector F;      ///< load vector
 };
 
 /// Whether forming the matrices at one instant succeeded. A numerical failure of a sub-problem
@@ -58,6 +70,17 @@ public:
   /// A half-bandwidth b of M, C and K: their entries with |i − j| > b are zero at every t
   /// (a structural property; default n − 1, a full matrix). Lets a solver use band storage.
   [[nodiscard]] virtual la::Index bandwidth() const { return n_dofs() - 1; }
+  /// Whether banded_matrices() forms the matrices (default false: only matrices()).
+  [[nodiscard]] virtual bool forms_banded() const { return false; }
+  /// As matrices(t, out), into band storage of half-bandwidth bandwidth() (the entries equal
+  /// to matrices()'s bit for bit). Pre: forms_banded() (InvalidArgument: the default) and t as
+  /// matrices().
+  [[nodiscard]] virtual FormResult banded_matrices(double t, BandedSystemMatrices& out) const {
+    (void)out;
+    require(false, "SecondOrderSystem::banded_matrices", "t", t,
+            "a system that forms banded matrices (forms_banded() true)");
+    return {};
+  }
 };
 
 }  // namespace flexb::dyn

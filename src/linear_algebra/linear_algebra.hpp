@@ -10,6 +10,7 @@
 #include <array>
 #include <complex>
 #include <cstddef>
+#include <vector>
 
 namespace flexb::la {
 
@@ -43,5 +44,45 @@ using Vector8 = Eigen::Matrix<double, 8, 1>;
 /// Scatter-add a 4×4 element matrix into a global matrix at the DOFs dofs[0..3]; a DOF < 0 is
 /// constrained and skipped. Pre: every non-negative DOF < a.rows().
 void scatter_add(Matrix& global, const Matrix4& element, const std::array<Index, 4>& dofs);
+
+/// A square n×n matrix that is zero where |i − j| > b, in band storage: A(i, j) for
+/// |i − j| ≤ b at data()[b + i − j + j·ld()], ld() = 2b + 1, column by column (LAPACK's general
+/// band layout with kl = ku = b; Anderson et al., LAPACK Users' Guide, 1999, Sec. 5.3.2). The
+/// slots of the storage outside the matrix (i < 0 or i ≥ n) hold zero. A column's band is
+/// contiguous: the n columns' bands take (2b + 1)·n doubles, where the dense matrix takes n².
+class BandMatrix {
+public:
+  BandMatrix() = default;
+  /// n×n of half-bandwidth b, all zero. Pre: n ≥ 0, 0 ≤ b (InvalidArgument).
+  BandMatrix(Index n, Index b);
+  /// As the constructor, reusing the storage (no allocation when (2b + 1)·n does not grow).
+  void resize(Index n, Index b);
+  /// Every entry 0 (the storage kept).
+  void set_zero();
+  [[nodiscard]] Index size() const noexcept { return n_; }
+  [[nodiscard]] Index bandwidth() const noexcept { return b_; }
+  [[nodiscard]] Index ld() const noexcept { return 2 * b_ + 1; }
+  /// Column j such that column(j)[i] = A(i, j) for max(0, j − b) ≤ i ≤ min(n − 1, j + b).
+  [[nodiscard]] double* column(const Index j) noexcept { return data_.data() + j * 2 * b_ + b_; }
+  [[nodiscard]] const double* column(const Index j) const noexcept {
+    return data_.data() + j * 2 * b_ + b_;
+  }
+  [[nodiscard]] const double* data() const noexcept { return data_.data(); }
+  /// A(i, j) (0 outside the band). Pre: 0 ≤ i, j < n (FLEXB_ASSERT).
+  [[nodiscard]] double operator()(Index i, Index j) const;
+  /// The dense n×n matrix.
+  [[nodiscard]] Matrix to_dense() const;
+  /// y = A x over the band, column by column (no allocation when y has size n). Pre: x.size()
+  /// == n (InvalidArgument).
+  void multiply(const Vector& x, Vector& y) const;
+  /// Adds a 4×4 element matrix at the DOFs dofs[0..3] (a DOF < 0 skipped), as scatter_add.
+  /// Pre: every non-negative DOF < n, every pair within the band (FLEXB_ASSERT).
+  void scatter_add(const Matrix4& element, const std::array<Index, 4>& dofs);
+
+private:
+  Index n_ = 0;
+  Index b_ = 0;
+  std::vector<double> data_;
+};
 
 }  // namespace flexb::la

@@ -98,6 +98,17 @@ public:
   /// guarantee, not checked): no scan for the band; finiteness checked within it.
   /// Pre: 0 ≤ kl, ku < n (InvalidArgument).
   void factor(const Matrix& a, Index kl, Index ku);
+  /// As factor(A, b, b) for the matrix A in band storage (half-bandwidth b = a.bandwidth(),
+  /// clamped to n − 1), without its dense form: the same factors bit for bit. Band storage
+  /// keeps the n columns' bands contiguous ((2b + 1)·n doubles instead of n²), so forming and
+  /// copying the matrix touches b/n of the memory (NFR-INT-4). A matrix the storage rule gives
+  /// a dense kernel, or one that needs equilibration, is expanded into dense storage (an
+  /// allocation: the time-stepping path asks storage_for first).
+  /// Pre: a.size() == n (InvalidArgument); finite within the band (InvalidArgument).
+  void factor(const BandMatrix& a);
+  /// The storage factor() would choose for a matrix of bandwidths kl, ku (without
+  /// equilibration): dense_small for n ≤ kStepSmallDense, banded by the BandRule, else dense.
+  [[nodiscard]] StepStorage storage_for(Index kl, Index ku) const;
   /// As LuSolver::pivot_status: numerical_issue when min|u_ii| ≤ 1e-15·‖A‖₁/n.
   [[nodiscard]] Status pivot_status() const;
   /// x with A x = b (no allocation when x has size n). Pre: b.size() == n (InvalidArgument).

@@ -185,8 +185,15 @@ struct StepSolver::Impl {
   Eigen::VectorXi ec;               // C = diag(2^ec)
   Matrix scaled;                    // R A C
 
+  Matrix expanded;                  // factor(BandMatrix) on a dense kernel: the dense form
+
   [[nodiscard]] lapack_int ldab() const { return static_cast<lapack_int>(2 * kl + ku + 1); }
+  [[nodiscard]] StepStorage storage_for(Index lower, Index upper) const;
   void factor_banded(const Matrix& a);
+  /// factor_banded of a matrix in band storage (kl = ku = its bandwidth, set).
+  void factor_banded(const BandMatrix& a);
+  /// The band storage AB filled, then the factorisation (fixed kernel or LAPACK).
+  void factor_band_storage();
   /// The storage for n, kl, ku (already set), then the factorisation.
   void factor_with(const Matrix& a);
   /// min |u_ii| > 1e-15·‖A‖₁/n and no exactly zero pivot (pivot_status).
@@ -209,6 +216,25 @@ void StepSolver::Impl::factor_banded(const Matrix& a) {
       band[static_cast<std::size_t>(kl + ku + i - j + j * ld)] = a(i, j);
     }
   }
+  factor_band_storage();
+}
+
+void StepSolver::Impl::factor_banded(const BandMatrix& a) {
+  const auto ld = static_cast<Index>(ldab());
+  band.resize(static_cast<std::size_t>(ld * n));  // (not cleared: factor_banded(Matrix))
+  for (Index j = 0; j < n; ++j) {  // A(i, j) = a.column(j)[i] to AB(kl + ku + i − j, j)
+    const Index i0 = std::max<Index>(0, j - ku);
+    const Index i1 = std::min<Index>(n - 1, j + kl);
+    const double* col = a.column(j);
+    double* dst = band.data() + (kl + ku - j + j * ld);
+    for (Index i = i0; i <= i1; ++i) {
+      dst[i] = col[i];
+    }
+  }
+  factor_band_storage();
+}
+
+void StepSolver::Impl::factor_band_storage() {
   fixed_band = kl == ku && kl >= 1 && kl <= kFixedBands;
   if (fixed_band) {  // LAPACK's operations without a call per column (band_lu.hpp)
     band_singular =
@@ -252,18 +278,73 @@ void require_finite_entries(const Matrix& a) {
 }
 }  // namespace
 
-void StepSolver::Impl::factor_with(const Matrix& a) {
+StepStorage StepSolver::Impl::storage_for(const Index lower, const Index upper) const {
   if (n <= kStepSmallDense) {
-    storage = StepStorage::dense_small;
-    dense = a;
-    kSmallLu[static_cast<std::size_t>(n - 1)](dense.data(), small_piv.data());
-  } else if (4 * (kl + ku + 1) <= n ||
-             (rule == BandRule::half && n >= 2 * kStepSmallDense && 2 * (kl + ku + 1) <= n)) {
-    storage = StepStorage::banded;
-    factor_banded(a);
-  } else {
-    storage = StepStorage::dense;
-    lu.compute(a);
+    return StepStorage::dense_small;
+  }
+  if (4 * (lower + upper + 1) <= n ||
+      (rule == BandRule::half && n >= 2 * kStepSmallDense && 2 * (lower + upper + 1) <= n)) {
+    return StepStorage::banded;
+  }
+  return StepStorage::dense;
+}
+
+void StepSolver::Impl::factor_with(const Matrix& a) {
+  storage = storage_for(kl, ku);
+  switch (storage) {
+    case StepStorage::dense_small:
+      dense = a;
+      kSmallLu[static_cast<std::size_t>(n - 1)](dense.data(), small_piv.data());
+      break;
+    case StepStorage::banded:
+      factor_banded(a);
+      break;
+    case StepStorage::dense:
+      lu.compute(a);
+      break;
+  }
+}
+
+StepStorage StepSolver::storage_for(const Index kl, const Index ku) const {
+  return impl_->storage_for(kl, ku);
+}
+
+void StepSolver::factor(const BandMatrix& a) {
+  Impl& m = *impl_;
+  if (a.size() != m.n) {
+    require(false, "StepSolver::factor", "A.size()", static_cast<double>(a.size()),
+            "an n x n matrix, n = " + std::to_string(m.n));
+  }
+  const Index b = std::min<Index>(a.bandwidth(), m.n - 1);
+  if (m.storage_for(b, b) != StepStorage::banded) {  // a dense kernel: the dense form
+    m.expanded = a.to_dense();
+    factor(m.expanded, b, b);
+    return;
+  }
+  m.kl = b;
+  m.ku = b;
+  m.l1_norm = 0.0;
+  for (Index j = 0; j < m.n; ++j) {  // ‖A‖₁ over the band, as factor(A, kl, ku)
+    const double* col = a.column(j);
+    double sum = 0.0;
+    for (Index i = std::max<Index>(0, j - b); i <= std::min<Index>(m.n - 1, j + b); ++i) {
+      sum += std::abs(col[i]);
+    }
+    if (!(sum <= m.l1_norm) && !std::isnan(m.l1_norm)) {  // (a NaN sum is kept)
+      m.l1_norm = sum;
+    }
+  }
+  if (!std::isfinite(m.l1_norm) && !a.to_dense().allFinite()) {
+    require(false, "StepSolver::factor", "max |entry|", max_abs(a.to_dense()),
+            "finite entries only");
+  }
+  m.equilibrated = false;
+  m.storage = StepStorage::banded;
+  m.factor_banded(a);
+  m.pivots_ok = m.pivots_pass();
+  if (!m.pivots_ok) {  // equilibration (rare): as factor(A, kl, ku) of the dense form
+    m.expanded = a.to_dense();
+    m.factor_equilibrated_if_needed(m.expanded);
   }
 }
 
@@ -298,7 +379,7 @@ void StepSolver::factor(const Matrix& a, const Index kl, const Index ku) {
     for (Index i = std::max<Index>(0, j - ku); i <= std::min<Index>(m.n - 1, j + kl); ++i) {
       sum += std::abs(col[i]);
     }
-    if (!(sum <= m.l1_norm)) {  // (a NaN sum is kept)
+    if (!(sum <= m.l1_norm) && !std::isnan(m.l1_norm)) {  // (a NaN sum is kept)
       m.l1_norm = sum;
     }
   }

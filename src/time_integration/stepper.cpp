@@ -43,13 +43,30 @@ std::string first_non_finite(const char* name, const la::Vector& x) {
   return {};
 }
 
+/// The same over the band of a (the entries outside it are zero), in the same order.
+std::string first_non_finite(const char* name, const la::BandMatrix& a) {
+  const la::Index n = a.size();
+  for (la::Index j = 0; j < n; ++j) {
+    const BandRows r = band_rows(j, n, a.bandwidth());
+    for (la::Index i = r.first; i <= r.last; ++i) {
+      if (!std::isfinite(a.column(j)[i])) {
+        return std::string(name) + "(" + std::to_string(i) + ", " + std::to_string(j) +
+               ") = " + format_value(a.column(j)[i]);
+      }
+    }
+  }
+  return {};
+}
+
 /// Where a non-finite value of a step first shows: in the matrices formed for it (at t_eval),
 /// in its right-hand side or in the state it produced — the entry and its value, as deal.II's
-/// ExcIndexRange names both.
-std::string describe_non_finite(const dyn::SystemMatrices& m, const double t_eval,
-                                const la::Vector& rhs, const State& out) {
+/// ExcIndexRange names both. Mats: dyn::SystemMatrices or dyn::BandedSystemMatrices.
+template <class Mats>
+std::string describe_non_finite(const Mats& m, const double t_eval, const la::Vector& rhs,
+                                const State& out) {
+  using Stored = decltype(m.M);
   const std::string at = " in the matrices at t = " + format_value(t_eval) + " s";
-  for (const auto& [name, a] : {std::pair<const char*, const la::Matrix*>{"M", &m.M},
+  for (const auto& [name, a] : {std::pair<const char*, const Stored*>{"M", &m.M},
                                 {"C", &m.C}, {"K", &m.K}}) {
     if (std::string d = first_non_finite(name, *a); !d.empty()) {
       return d + at;
@@ -94,21 +111,29 @@ struct Effective {
   double c_k;
 };
 
+/// Column j of a dense or band-stored matrix: col(a, j)[i] = a(i, j) within the band.
+const double* col(const la::Matrix& a, const la::Index j) { return a.col(j).data(); }
+double* col(la::Matrix& a, const la::Index j) { return a.col(j).data(); }
+const double* col(const la::BandMatrix& a, const la::Index j) { return a.column(j); }
+double* col(la::BandMatrix& a, const la::Index j) { return a.column(j); }
+
 /// S and rhs of the step in one pass over the band of M, C, K (entries of S outside it are left
 /// as they are: zero); false when an entry of S or rhs is not finite. a_w is used only when
-/// with_mass (α_m ≠ 0).
-bool effective_system(const Effective& e, const dyn::SystemMatrices& m, const la::Vector& a_w,
+/// with_mass (α_m ≠ 0). Mats and S: dense (dyn::SystemMatrices, la::Matrix) or band storage
+/// (dyn::BandedSystemMatrices, la::BandMatrix), the same operations in the same order.
+template <class Mats, class S>
+bool effective_system(const Effective& e, const Mats& m, const la::Vector& a_w,
                       const bool with_mass, const la::Vector& v_w, const la::Vector& y_w,
-                      const la::Index b, la::Matrix& s, la::Vector& rhs) {
-  const la::Index n = s.rows();
+                      const la::Index b, S& s, la::Vector& rhs) {
+  const la::Index n = m.F.size();
   rhs = m.F;
   double sum = 0.0;  // NaN or inf when an entry is
   for (la::Index j = 0; j < n; ++j) {
     const BandRows r = band_rows(j, n, b);
-    const double* mj = m.M.col(j).data();
-    const double* cj = m.C.col(j).data();
-    const double* kj = m.K.col(j).data();
-    double* sj = s.col(j).data();
+    const double* mj = col(m.M, j);
+    const double* cj = col(m.C, j);
+    const double* kj = col(m.K, j);
+    double* sj = col(s, j);
     double* out = rhs.data();
     const double vj = v_w(j);
     const double yj = y_w(j);
@@ -131,13 +156,15 @@ bool effective_system(const Effective& e, const dyn::SystemMatrices& m, const la
   return sum == 0.0;
 }
 
-/// A = B on the band (bitwise), and the copy B → A on it.
-bool band_equal(const la::Matrix& a, const la::Matrix& other, const la::Index b) {
-  const la::Index n = a.rows();
+/// A = B on the band of half-bandwidth b (bitwise); A, B both dense or both band-stored.
+template <class A>
+bool band_equal(const A& a, const A& other, const la::Index n, const la::Index b) {
   for (la::Index j = 0; j < n; ++j) {
     const BandRows r = band_rows(j, n, b);
+    const double* aj = col(a, j);
+    const double* oj = col(other, j);
     for (la::Index i = r.first; i <= r.last; ++i) {
-      if (a(i, j) != other(i, j)) {
+      if (aj[i] != oj[i]) {
         return false;
       }
     }
@@ -150,7 +177,9 @@ Stepper::Stepper(dyn::SystemMatrices initial, const dyn::SecondOrderSystem& syst
                  const Family& f)
     : system_(system), f_(f), mats_(std::move(initial)),
       lu_(system.n_dofs(), la::BandRule::half),
-      band_(std::clamp<la::Index>(system.bandwidth(), 0, system.n_dofs() - 1)) {
+      band_(std::clamp<la::Index>(system.bandwidth(), 0, system.n_dofs() - 1)),
+      banded_(system.forms_banded() && system.bandwidth() == band_ &&
+              lu_.storage_for(band_, band_) == la::StepStorage::banded) {
   const la::Index n = system.n_dofs();
   rhs_ = la::zeros(n);
   yp_ = la::zeros(n);
@@ -159,25 +188,42 @@ Stepper::Stepper(dyn::SystemMatrices initial, const dyn::SecondOrderSystem& syst
   y_work_ = la::zeros(n);
   mass_work_ = la::zeros(n);
   measure_work_ = la::zeros(n);
-  s_matrix_ = la::zeros(n, n);
-  factored_ = la::zeros(n, n);
+  if (banded_) {  // the matrices of every step in band storage (stepper.hpp)
+    mats_ = dyn::SystemMatrices{};
+    for (la::BandMatrix* a : {&bmats_.M, &bmats_.C, &bmats_.K, &s_band_, &factored_band_}) {
+      a->resize(n, band_);
+    }
+    bmats_.F = la::zeros(n);
+  } else {
+    s_matrix_ = la::zeros(n, n);
+    factored_ = la::zeros(n, n);
+  }
 }
 
 double Stepper::energy_measure(const la::Vector& y, const la::Vector& v) {
-  measure_work_.noalias() = mats_.M * v;
+  if (banded_) {
+    bmats_.M.multiply(v, measure_work_);
+  } else {
+    measure_work_.noalias() = mats_.M * v;
+  }
   const double kinetic = v.dot(measure_work_);
   return kinetic + stiffness_measure(y);
 }
 
 double Stepper::stiffness_measure(const la::Vector& y) {
-  measure_work_.noalias() = mats_.K * y;
+  if (banded_) {
+    bmats_.K.multiply(y, measure_work_);
+  } else {
+    measure_work_.noalias() = mats_.K * y;
+  }
   return std::abs(y.dot(measure_work_));
 }
 
 StepResult Stepper::step(const State& s, const double h, State& out) {
   t_eval_ = s.t + (1.0 - f_.alpha_f) * h;
   out.t = s.t + h;
-  const dyn::FormResult formed = system_.matrices(t_eval_, mats_);
+  const dyn::FormResult formed = banded_ ? system_.banded_matrices(t_eval_, bmats_)
+                                         : system_.matrices(t_eval_, mats_);
   if (!formed.formed()) {
     failure_reason_ = formed.reason;
     return StepResult::system_failure;
@@ -196,19 +242,15 @@ StepResult Stepper::step(const State& s, const double h, State& out) {
   work_ = wf * vp_ + f_.alpha_f * s.v;
   y_work_ = wf * yp_ + f_.alpha_f * s.y;
   const Effective e{1.0 - f_.alpha_m, wf * f_.gamma * h, wf * f_.beta * h * h};
-  if (!effective_system(e, mats_, mass_work_, with_mass, work_, y_work_, band_, s_matrix_,
-                        rhs_)) {
+  const bool finite =
+      banded_ ? effective_system(e, bmats_, mass_work_, with_mass, work_, y_work_, band_,
+                                 s_band_, rhs_)
+              : effective_system(e, mats_, mass_work_, with_mass, work_, y_work_, band_,
+                                 s_matrix_, rhs_);
+  if (!finite) {
     return StepResult::non_finite;
   }
-  // The factorisation is reused when S is bitwise the factorised one; otherwise S is
-  // factorised and becomes that one (a swap, not a copy: the next step overwrites the band of
-  // the other, whose entries outside the band are zero as S's).
-  if (!has_factor_ || !band_equal(s_matrix_, factored_, band_)) {
-    lu_.factor(s_matrix_, band_, band_);
-    std::swap(s_matrix_, factored_);
-    has_factor_ = true;
-    ++factorisations_;
-  }
+  refactor_if_changed();
   if (lu_.pivot_status() != la::Status::success) {
     return StepResult::singular;
   }
@@ -219,8 +261,31 @@ StepResult Stepper::step(const State& s, const double h, State& out) {
                                                                      : StepResult::non_finite;
 }
 
+void Stepper::refactor_if_changed() {
+  // The factorisation is reused when S is bitwise the factorised one; otherwise S is
+  // factorised and becomes that one (a swap, not a copy: the next step overwrites the band of
+  // the other, whose entries outside the band are zero as S's).
+  const la::Index n = rhs_.size();
+  if (banded_) {
+    if (!has_factor_ || !band_equal(s_band_, factored_band_, n, band_)) {
+      lu_.factor(s_band_);
+      std::swap(s_band_, factored_band_);
+      has_factor_ = true;
+      ++factorisations_;
+    }
+    return;
+  }
+  if (!has_factor_ || !band_equal(s_matrix_, factored_, n, band_)) {
+    lu_.factor(s_matrix_, band_, band_);
+    std::swap(s_matrix_, factored_);
+    has_factor_ = true;
+    ++factorisations_;
+  }
+}
+
 std::string Stepper::non_finite_detail(const State& trial) const {
-  return describe_non_finite(mats_, t_eval_, rhs_, trial);
+  return banded_ ? describe_non_finite(bmats_, t_eval_, rhs_, trial)
+                 : describe_non_finite(mats_, t_eval_, rhs_, trial);
 }
 
 bool equilibrium_acceleration(const dyn::SystemMatrices& m, const la::Vector& y,

@@ -64,6 +64,9 @@ public:
   [[nodiscard]] double stiffness_measure(const la::Vector& y);
 
 private:
+  /// S factorised unless it is bitwise the factorised one (the class comment).
+  void refactor_if_changed();
+
   const dyn::SecondOrderSystem& system_;
   Family f_;
   dyn::SystemMatrices mats_;
@@ -73,6 +76,16 @@ private:
   // the n/4 rule (the planar beams', half-bandwidth 3) keep their storage.
   la::StepSolver lu_;
   la::Index band_;       // the system's half-bandwidth (dyn::SecondOrderSystem::bandwidth)
+  // Band storage (NFR-INT-4): when the system forms its matrices banded and lu_ stores S
+  // banded, M, C, K, S and the factorised S live in band storage only (bmats_, s_band_,
+  // factored_band_; mats_ is then empty), so each column's band is contiguous and a step
+  // touches (2b + 1)·n doubles per matrix, not n². Otherwise (the 4-element beam, the spatial
+  // and nested systems) they are dense (mats_, s_matrix_, factored_). Same entries, same
+  // operations in the same order: the same factors bit for bit.
+  bool banded_ = false;
+  dyn::BandedSystemMatrices bmats_;
+  la::BandMatrix s_band_;
+  la::BandMatrix factored_band_;
   la::Matrix s_matrix_;
   la::Matrix factored_;  // the matrix lu_ factorises
   bool has_factor_ = false;

@@ -390,3 +390,57 @@ TEST(DynamicEquations, ReformingClearsTheBandAndEqualsAFreshForming) {
   EXPECT_TRUE(equal_to_fresh(reused));
   EXPECT_EQ(reused.band, 3);
 }
+
+namespace {
+/// A system without a banded form (the default of SecondOrderSystem): one DOF, M = K = 1.
+class DenseOnlySystem final : public flexb::dyn::SecondOrderSystem {
+public:
+  [[nodiscard]] flexb::la::Index n_dofs() const override { return 1; }
+  [[nodiscard]] flexb::dyn::FormResult matrices(double /*t*/, SystemMatrices& out) const override {
+    out.M = flexb::la::identity(1);
+    out.C = flexb::la::zeros(1, 1);
+    out.K = flexb::la::identity(1);
+    out.F = flexb::la::zeros(1);
+    return {};
+  }
+};
+}  // namespace
+
+// banded_matrices(t) (band storage, NFR-INT-4) against matrices(t): the same element sums in
+// the same order, so every entry is equal bit for bit (EXPECT_EQ, no tolerance) and the band
+// holds every non-zero — on a 10-element beam that moves, accelerates (k2), carries a tip mass
+// and Rayleigh damping, with a free and a pinned tip (a constrained DOF inside the numbering).
+// A second forming at another t reuses the storage (same data pointer) and equals a fresh one.
+// A system without the banded form refuses the call (InvalidArgument).
+// @req R-ASSY-1 NFR-INT-4
+TEST(DynamicEquations, BandedMatricesEqualTheDenseOnesBitForBit) {
+  for (const TipSupport tip : {TipSupport::free, TipSupport::pinned}) {
+    ModelSpec spec = spec_with(10, Cause::root_force, 0.003, tip);
+    spec.profile = flexb::kin::polynomial(1.0, 0.3, -0.4);
+    spec.damping = {DampingKind::constant_ratios, 0.02, 0.03};
+    spec.effects = flexb::db::implied_effects(spec);
+    const BeamSystem sys{flexb::db::Model(spec)};
+    ASSERT_TRUE(sys.forms_banded());
+    flexb::dyn::BandedSystemMatrices banded;
+    SystemMatrices dense;
+    for (const double t : {0.2, 0.7}) {
+      ASSERT_TRUE(sys.banded_matrices(t, banded).formed());
+      ASSERT_TRUE(sys.matrices(t, dense).formed());
+      EXPECT_EQ(banded.M.bandwidth(), sys.bandwidth());
+      EXPECT_TRUE(banded.M.to_dense() == dense.M) << "t = " << t;
+      EXPECT_TRUE(banded.C.to_dense() == dense.C) << "t = " << t;
+      EXPECT_TRUE(banded.K.to_dense() == dense.K) << "t = " << t;
+      EXPECT_TRUE(banded.F == dense.F) << "t = " << t;
+    }
+    const double* m_data = banded.M.data();
+    ASSERT_TRUE(sys.banded_matrices(0.2, banded).formed());
+    EXPECT_EQ(banded.M.data(), m_data);
+    ASSERT_TRUE(sys.matrices(0.2, dense).formed());
+    EXPECT_TRUE(banded.K.to_dense() == dense.K);
+  }
+  const DenseOnlySystem dense_only;
+  EXPECT_FALSE(dense_only.forms_banded());
+  flexb::dyn::BandedSystemMatrices out;
+  EXPECT_TRUE(flexb::testing::throws_with<flexb::InvalidArgument>(
+      [&] { (void)dense_only.banded_matrices(0.0, out); }, "forms_banded"));
+}

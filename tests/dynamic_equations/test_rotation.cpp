@@ -48,6 +48,26 @@ constexpr std::array<std::array<double, 3>, 4> kOutOfPlane{{
 
 }  // namespace
 
+// The banded forming (BeamSystem::banded_matrices, NFR-INT-4) of a turning beam: the rotation
+// terms (k5 − k3 into K, r_eq into F) go through the same sums as the dense forming, so M, C,
+// K, F equal matrices(t)'s bit for bit (EXPECT_EQ, no tolerance), at an accelerating rotation
+// (a smooth ramp of the angle) of 8 elements.
+// @req R-ROT-1 NFR-INT-4
+TEST(Rotation, BandedFormingOfATurningBeamEqualsTheDenseOne) {
+  const BeamSystem turning{
+      flexb::db::Model(rotating(8, 0.6, 0.2, frames::smooth_ramp(0.0, 0.8, 1.0, true)))};
+  ASSERT_TRUE(turning.model().effects().rotation);
+  SystemMatrices dense;
+  flexb::dyn::BandedSystemMatrices banded;
+  ASSERT_TRUE(turning.matrices(0.4, dense).formed());
+  ASSERT_TRUE(turning.banded_matrices(0.4, banded).formed());
+  EXPECT_EQ(banded.M.to_dense(), dense.M);
+  EXPECT_EQ(banded.C.to_dense(), dense.C);
+  EXPECT_EQ(banded.K.to_dense(), dense.K);
+  EXPECT_EQ(banded.F, dense.F);
+  EXPECT_GT(dense.F.cwiseAbs().maxCoeff(), 0.0);  // the rotation's r_eq is there
+}
+
 // @req R-ROT-1
 // A rotation of zero rate (a constant angle; a smooth ramp of zero amplitude) is no rotation:
 // the effect is off and M, C, K, F at an instant equal those without a rotation bit for bit

@@ -6,6 +6,7 @@
 #include "contracts/contracts.hpp"
 #include "flexb_test_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace la = flexb::la;
@@ -426,4 +427,68 @@ TEST(LinearSolvers, StepSolverReportsSingularMatricesAndMisuse) {
   la::StepSolver moved(std::move(solver));
   moved.solve(la::Vector::Ones(3), x);
   EXPECT_EQ(x, la::Vector::Ones(3));
+}
+
+namespace {
+/// The band of a (half-bandwidth b) in band storage.
+la::BandMatrix band_of(const la::Matrix& a, const la::Index b) {
+  la::BandMatrix s(a.rows(), b);
+  for (la::Index j = 0; j < a.cols(); ++j) {
+    for (la::Index i = std::max<la::Index>(0, j - b); i <= std::min<la::Index>(a.rows() - 1, j + b);
+         ++i) {
+      s.column(j)[i] = a(i, j);
+    }
+  }
+  return s;
+}
+}  // namespace
+
+// factor(BandMatrix) (the step's matrix formed in band storage, NFR-INT-4) against
+// factor(A, b, b) of the same matrix dense: the same entries reach the same kernel, so the
+// solutions are equal bit for bit (EXPECT_EQ, no tolerance) — banded storage (n = 40, b = 3
+// fixed kernel; n = 64, b = 10 LAPACK's gbtrf under the half rule), the dense kernels the
+// storage rule picks for a band that fills the matrix (n = 8: fixed loops; n = 24, b = 5:
+// Eigen), a column 1e-17 times the others (equilibrated, then solved as R A C) and an exactly
+// zero column (numerical_issue). storage_for names the storage factor() takes. A band matrix of
+// another size and a NaN entry (band or dense form, a column before the last) throw
+// InvalidArgument.
+// @req R-LA-4 NFR-INT-4
+TEST(LinearSolvers, StepSolverFactorsBandStorageAsTheDenseMatrix) {
+  struct Case {
+    la::Index n, b;
+    la::StepStorage storage;
+    double column_scale;
+  };
+  for (const Case c : {Case{40, 3, la::StepStorage::banded, 1.0},
+                       Case{64, 10, la::StepStorage::banded, 1.0},
+                       Case{8, 3, la::StepStorage::dense_small, 1.0},
+                       Case{24, 5, la::StepStorage::dense, 1.0},
+                       Case{40, 3, la::StepStorage::banded, 1e-17},
+                       Case{40, 3, la::StepStorage::banded, 0.0}}) {
+    la::StepSolver from_band(c.n, la::BandRule::half);
+    la::StepSolver from_dense(c.n, la::BandRule::half);
+    EXPECT_EQ(from_band.storage_for(c.b, c.b), c.storage) << "n = " << c.n;
+    la::Matrix a = random_banded(c.n, c.b, c.b);
+    a.col(1) *= c.column_scale;
+    const la::Vector rhs = la::Vector::Random(c.n);
+    from_band.factor(band_of(a, c.b));
+    from_dense.factor(a, c.b, c.b);
+    EXPECT_EQ(from_band.storage(), from_dense.storage());
+    EXPECT_EQ(from_band.pivot_status(), from_dense.pivot_status());
+    EXPECT_EQ(from_band.pivot_status() == la::Status::success, c.column_scale != 0.0);
+    if (c.column_scale == 0.0) {
+      continue;
+    }
+    la::Vector x_band;
+    la::Vector x_dense;
+    from_band.solve(rhs, x_band);
+    from_dense.solve(rhs, x_dense);
+    EXPECT_EQ(x_band, x_dense) << "n = " << c.n << ", b = " << c.b;
+  }
+  la::StepSolver solver(40);
+  EXPECT_THROW(solver.factor(la::BandMatrix(39, 3)), flexb::InvalidArgument);
+  la::BandMatrix bad = band_of(random_banded(40, 3, 3), 3);
+  bad.column(5)[6] = NAN;  // not in the last column: a later column's norm must not hide it
+  EXPECT_THROW(solver.factor(bad), flexb::InvalidArgument);
+  EXPECT_THROW(solver.factor(bad.to_dense(), 3, 3), flexb::InvalidArgument);
 }

@@ -5,5 +5,6 @@ flexb_test(NAME test_step_allocations SOURCES test_step_allocations.cpp
                 ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
            USES time_integration dynamic_equations data_base kinematic_parameters)
 flexb_test(NAME test_nested_runs SOURCES test_nested_runs.cpp test_sudden_load.cpp test_target.cpp
+                test_band_storage.cpp
            USES time_integration dynamic_equations data_base kinematic_parameters linear_solvers
                 contracts)

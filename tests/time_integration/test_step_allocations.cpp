@@ -7,6 +7,7 @@
 #include "data_base/data_base.hpp"
 #include "dynamic_equations/beam_system.hpp"
 #include "flexb_test_support.hpp"
+#include "step_test_beam.hpp"
 #include "kinematic_parameters/kinematic_parameters.hpp"
 #include "time_integration/time_integration.hpp"
 
@@ -18,20 +19,7 @@ namespace {
 
 namespace integ = flexb::integ;
 
-/// Test case 1's beam (Table 4.1 profile L = 0.525 − 0.1145 t, root force, 4 elements), with or
-/// without Yuh–Young's damping; or the same beam driven by another profile.
-flexb::dyn::BeamSystem beam(const bool damped,
-                            const flexb::kin::AxialProfile& profile =
-                                flexb::kin::polynomial(0.525, -0.1145, 0.0)) {
-  flexb::db::ModelSpec spec = flexb::db::protruding_beam_spec(4, 0.018389, 0.098288);
-  spec.profile = profile;
-  spec.cause = flexb::db::Cause::root_force;
-  if (damped) {
-    spec.damping.kind = flexb::db::DampingKind::yuh_young;
-  }
-  spec.effects = flexb::db::implied_effects(spec);
-  return flexb::dyn::BeamSystem{flexb::db::Model(spec)};
-}
+using flexb::testing::step_test_beam;
 
 /// Allocations of one run ending at t_end.
 long allocations(const flexb::dyn::BeamSystem& sys, integ::Options o, const double t_end) {
@@ -50,27 +38,26 @@ long allocations(const flexb::dyn::BeamSystem& sys, integ::Options o, const doub
 
 }  // namespace
 
-// Newmark and generalised-α, constant and jerk/error-controlled steps, damped and undamped: the
+// Newmark and generalised-α, constant and jerk/error-controlled steps, damped and undamped, on
+// 4 elements (dense matrices) and 16 (32 DOFs: the matrices in band storage, NFR-INT-4): the
 // number of allocations does not depend on the number of steps (exact).
-// @req NFR-INT-3
+// @req NFR-INT-3 NFR-INT-4
 TEST(StepAllocations, AStepAllocatesNothing) {
-  for (const bool damped : {false, true}) {
-    const flexb::dyn::BeamSystem sys = beam(damped);
+  for (const auto& [damped, elements] : {std::pair{false, 4}, std::pair{true, 4},
+                                         std::pair{false, 16}, std::pair{true, 16}}) {
+    const flexb::dyn::BeamSystem sys =
+        step_test_beam(damped, flexb::kin::polynomial(0.525, -0.1145, 0.0), elements);
     for (const auto method : {integ::Method::newmark, integ::Method::generalized_alpha}) {
       for (const auto control :
            {integ::StepControl::constant, integ::StepControl::jerk, integ::StepControl::error}) {
-        integ::Options o;
-        o.method = method;
-        o.control = control;
-        o.dt = 1e-4;
-        o.jerk_critical = 1e-5;
-        o.tolerance = 1e-4;
+        const integ::Options o =
+            flexb::testing::step_test_options(method, control, 1e-4, 1e-4, 1e-5);
         // Short runs (≥ 10 steps each, asserted): the count is exact, so a few steps suffice,
         // and the test stays fast in the coverage and ASan builds.
         const long n = allocations(sys, o, 0.001);
         const long two_n = allocations(sys, o, 0.002);
         EXPECT_EQ(two_n, n) << integ::to_string(method) << " " << integ::to_string(control)
-                            << (damped ? " damped" : "");
+                            << (damped ? " damped" : "") << ", " << elements << " elements";
       }
     }
   }
@@ -99,7 +86,7 @@ TEST(StepAllocations, EveryProfileAndItsStepAllocateNothing) {
     }
     EXPECT_EQ(flexb::testing::allocation_count(), before) << name;
     EXPECT_TRUE(std::isfinite(sum)) << name;
-    const flexb::dyn::BeamSystem sys = beam(false, profile);
+    const flexb::dyn::BeamSystem sys = step_test_beam(false, profile);
     integ::Options o;
     o.dt = 1e-4;
     o.t_start = 0.1;  // inside every profile's domain (the parabolic one needs t > 0)
