@@ -63,8 +63,10 @@ void BM_NewmarkStep4Damped(benchmark::State& state) {
 }
 
 // One Newmark step at state.range(0) elements (16, 64, 256): the scaling of the step with the
-// mesh; the effective matrix is banded (kl = ku = 3) and factorised by LAPACK's gbtrf above 8
-// elements (la::StepSolver). Target (NFR-INT-4): the 64-element step ≤ 20× the 4-element one.
+// mesh; the effective matrix is banded (kl = ku = 3) and factorised by the fixed-band LU above
+// 8 elements (la::StepSolver), and M, C, K and the effective matrix are in band storage
+// (la::BandMatrix, dyn::BandedSystemMatrices). Target (NFR-INT-4): the 64-element step ≤ 20×
+// the 4-element one.
 void BM_NewmarkStepElements(benchmark::State& state) {
   constant_steps(state, integ::Method::newmark, false, static_cast<int>(state.range(0)));
 }

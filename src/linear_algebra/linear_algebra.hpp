@@ -67,7 +67,10 @@ public:
   [[nodiscard]] const double* column(const Index j) const noexcept {
     return data_.data() + j * 2 * b_ + b_;
   }
+  /// The storage, (2b + 1)·n doubles (storage_size()).
   [[nodiscard]] const double* data() const noexcept { return data_.data(); }
+  [[nodiscard]] double* data() noexcept { return data_.data(); }
+  [[nodiscard]] Index storage_size() const noexcept { return ld() * n_; }
   /// A(i, j) (0 outside the band). Pre: 0 ≤ i, j < n (FLEXB_ASSERT).
   [[nodiscard]] double operator()(Index i, Index j) const;
   /// The dense n×n matrix.

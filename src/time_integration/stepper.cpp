@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace flexb::integ::detail {
@@ -115,25 +116,46 @@ struct Effective {
 const double* col(const la::Matrix& a, const la::Index j) { return a.col(j).data(); }
 double* col(la::Matrix& a, const la::Index j) { return a.col(j).data(); }
 const double* col(const la::BandMatrix& a, const la::Index j) { return a.column(j); }
-double* col(la::BandMatrix& a, const la::Index j) { return a.column(j); }
 
-/// S and rhs of the step in one pass over the band of M, C, K (entries of S outside it are left
-/// as they are: zero); false when an entry of S or rhs is not finite. a_w is used only when
-/// with_mass (α_m ≠ 0). Mats and S: dense (dyn::SystemMatrices, la::Matrix) or band storage
-/// (dyn::BandedSystemMatrices, la::BandMatrix), the same operations in the same order.
+/// S = c_m M + c_c C + c_k K over the whole band storage (flat: each column's band is
+/// contiguous, and the slots outside the matrix are zero in M, C, K, so zero in S); the sum of
+/// S's entries times 0 (0 when every entry is finite, NaN otherwise).
+double band_storage_combination(const Effective& e, const dyn::BandedSystemMatrices& m,
+                                la::BandMatrix& s) {
+  const double* pm = m.M.data();
+  const double* pc = m.C.data();
+  const double* pk = m.K.data();
+  double* ps = s.data();
+  double sum = 0.0;
+  const la::Index size = s.storage_size();
+  for (la::Index k = 0; k < size; ++k) {
+    ps[k] = e.c_m * pm[k] + e.c_c * pc[k] + e.c_k * pk[k];
+    sum += ps[k] * 0.0;
+  }
+  return sum;
+}
+
+/// S and rhs of the step over the band of M, C, K (entries of S outside it are left as they
+/// are: zero); false when an entry of S or rhs is not finite. a_w is used only when with_mass
+/// (α_m ≠ 0). Mats and S: dense (dyn::SystemMatrices, la::Matrix: S and rhs in one pass) or
+/// band storage (dyn::BandedSystemMatrices, la::BandMatrix: S in one flat pass, then rhs);
+/// each entry of S and of rhs takes the same operations in the same order in both.
 template <class Mats, class S>
 bool effective_system(const Effective& e, const Mats& m, const la::Vector& a_w,
                       const bool with_mass, const la::Vector& v_w, const la::Vector& y_w,
                       const la::Index b, S& s, la::Vector& rhs) {
+  constexpr bool kBanded = std::is_same_v<S, la::BandMatrix>;
   const la::Index n = m.F.size();
   rhs = m.F;
   double sum = 0.0;  // NaN or inf when an entry is
+  if constexpr (kBanded) {
+    sum = band_storage_combination(e, m, s);
+  }
   for (la::Index j = 0; j < n; ++j) {
     const BandRows r = band_rows(j, n, b);
     const double* mj = col(m.M, j);
     const double* cj = col(m.C, j);
     const double* kj = col(m.K, j);
-    double* sj = col(s, j);
     double* out = rhs.data();
     const double vj = v_w(j);
     const double yj = y_w(j);
@@ -143,11 +165,19 @@ bool effective_system(const Effective& e, const Mats& m, const la::Vector& a_w,
         out[i] -= mj[i] * aj;
       }
     }
-    for (la::Index i = r.first; i <= r.last; ++i) {
-      sj[i] = e.c_m * mj[i] + e.c_c * cj[i] + e.c_k * kj[i];
-      out[i] -= cj[i] * vj;
-      out[i] -= kj[i] * yj;
-      sum += sj[i] * 0.0;  // 0 for a finite entry, NaN otherwise
+    if constexpr (kBanded) {
+      for (la::Index i = r.first; i <= r.last; ++i) {
+        out[i] -= cj[i] * vj;
+        out[i] -= kj[i] * yj;
+      }
+    } else {
+      double* sj = col(s, j);
+      for (la::Index i = r.first; i <= r.last; ++i) {
+        sj[i] = e.c_m * mj[i] + e.c_c * cj[i] + e.c_k * kj[i];
+        out[i] -= cj[i] * vj;
+        out[i] -= kj[i] * yj;
+        sum += sj[i] * 0.0;  // 0 for a finite entry, NaN otherwise
+      }
     }
   }
   for (la::Index i = 0; i < n; ++i) {
@@ -156,9 +186,9 @@ bool effective_system(const Effective& e, const Mats& m, const la::Vector& a_w,
   return sum == 0.0;
 }
 
-/// A = B on the band of half-bandwidth b (bitwise); A, B both dense or both band-stored.
-template <class A>
-bool band_equal(const A& a, const A& other, const la::Index n, const la::Index b) {
+/// A = B on the band of half-bandwidth b (bitwise), both dense.
+bool band_equal(const la::Matrix& a, const la::Matrix& other, const la::Index n,
+                const la::Index b) {
   for (la::Index j = 0; j < n; ++j) {
     const BandRows r = band_rows(j, n, b);
     const double* aj = col(a, j);
@@ -170,6 +200,11 @@ bool band_equal(const A& a, const A& other, const la::Index n, const la::Index b
     }
   }
   return true;
+}
+/// The same in band storage of one size: the whole storage (its slots outside the matrix are
+/// zero in both).
+bool band_equal(const la::BandMatrix& a, const la::BandMatrix& other) {
+  return std::equal(a.data(), a.data() + a.storage_size(), other.data());
 }
 }  // namespace
 
@@ -267,7 +302,7 @@ void Stepper::refactor_if_changed() {
   // the other, whose entries outside the band are zero as S's).
   const la::Index n = rhs_.size();
   if (banded_) {
-    if (!has_factor_ || !band_equal(s_band_, factored_band_, n, band_)) {
+    if (!has_factor_ || !band_equal(s_band_, factored_band_)) {
       lu_.factor(s_band_);
       std::swap(s_band_, factored_band_);
       has_factor_ = true;
