@@ -44,8 +44,8 @@ private:
 }  // namespace
 
 // 16 elements (32 DOFs, half-bandwidth 3: the step's LU stores S banded), Newmark with the
-// error-controlled step and generalised-α with the jerk rule, 0.01 s from the static tip-load
-// shape: the run with the matrices in band storage and the run through the dense ones give the
+// error-controlled step and generalised-α with the jerk rule, 0.005 s from the tip node
+// displaced by 0.024 m: the run with the matrices in band storage and the run through the dense ones give the
 // same steps and final state bit for bit (EXPECT_EQ, no tolerance: the same sums in the same
 // order), and the banded run formed banded matrices at every step (and the dense run never).
 // On 4 elements (8 DOFs, the fixed-loop dense LU) the stepper keeps the dense matrices.
@@ -59,8 +59,10 @@ TEST(BandStorage, BandedAndDenseStepsGiveTheSameHistoryBitForBit) {
   for (const auto& [method, control] :
        {std::pair{integ::Method::newmark, integ::StepControl::error},
         std::pair{integ::Method::generalized_alpha, integ::StepControl::jerk}}) {
-    integ::Options o = flexb::testing::step_test_options(method, control, 1e-5, 1e-6, 1e-5);
-    o.t_end = 0.01;
+    // Short (about 125 steps each, so cheap under the sanitizers): bit-for-bit equality needs
+    // no long run, and both rules vary the step.
+    integ::Options o = flexb::testing::step_test_options(method, control, 1e-4, 1e-4, 1e-4);
+    o.t_end = 0.005;
     const BandView banded(beam, true);
     const BandView dense(beam, false);
     const integ::Summary a = integ::integrate(banded, y0, v0, o);
