@@ -438,16 +438,19 @@ TEST(CiGates, GateDefinitionsAreNotWeakened) {
   // other parse error fails the gate (tools/gcovr-skips, GcovrSkips.OnlyNegativeCountsPass).
   EXPECT_TRUE(contains(check, "--gcov-ignore-parse-errors"));
   EXPECT_TRUE(contains(check, "python3 tools/gcovr-skips build/check/gcovr.err"));
-  // clang-tidy checks every src/*.cpp (in the units of the check build) and the release stage
-  // compiles what ships without the unity build.
-  EXPECT_TRUE(contains(check, "is in no translation unit of build/check"));
-  EXPECT_TRUE(contains(check, "cmake --preset release -B build/release-check"));
+  // clang-tidy checks every src/*.cpp (in the units of the check build, joined into batches by
+  // tools/tidy-units, which fails when a source is in none) and the release stage compiles what
+  // ships.
+  EXPECT_TRUE(contains(check, "python3 tools/tidy-units build/check build/clang-tidy/db"));
+  EXPECT_TRUE(contains(read(kSource / "tools" / "tidy-units"),
+                       "is in no translation unit of %s"));
+  EXPECT_TRUE(contains(check, "cmake --preset release -B build/release-check -DFLEXB_BUILD_TESTS=OFF"));
   // The README's commands run, as written, with the release build a user installs; every other
   // test runs in the instrumented build (only readme_commands is left out of its ctest).
   EXPECT_TRUE(contains(check, "ctest --preset check -j \"$jobs\" --timeout 900 -E '^readme_commands$'"));
   EXPECT_TRUE(contains(check, "python3 tools/check-readme . build/release-check/src/flexb"));
   // clang-tidy: every finding fails the run.
-  EXPECT_TRUE(contains(check, "run-clang-tidy"));
+  EXPECT_TRUE(contains(check, "clang-tidy-14 -quiet -p build/clang-tidy/db"));
   EXPECT_TRUE(contains(check, "grep -E '(warning|error):' build/clang-tidy.log"));
   EXPECT_TRUE(contains(read(kSource / ".clang-tidy"), "WarningsAsErrors: '*'"));
   // Warnings are errors on the project's own code.
