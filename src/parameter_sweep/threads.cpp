@@ -9,6 +9,7 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <system_error>
 #include <thread>
 
@@ -25,18 +26,34 @@ void run_threads(const std::vector<std::int64_t>& pending, const int jobs, const
   std::atomic<std::size_t> next{0};
   std::mutex writing;           // one write at a time; guards failure
   std::exception_ptr failure;   // the first exception of any thread
+  // Called with `writing` held: the first failure is kept, and no further point is handed out.
+  const auto fail = [&]() {
+    if (!failure) {
+      failure = std::current_exception();
+    }
+    next.store(pending.size());
+  };
   const auto work = [&]() noexcept {
     for (std::size_t i = next.fetch_add(1); i < pending.size(); i = next.fetch_add(1)) {
+      std::optional<Computed> c;
       try {
-        const Computed c = compute(pending[i]);
-        const std::lock_guard<std::mutex> lock(writing);
-        write(c);
+        c.emplace(compute(pending[i]));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(writing);
-        if (!failure) {
-          failure = std::current_exception();
-        }
-        next.store(pending.size());  // no further point is handed out
+        fail();
+        continue;
+      }
+      // A failed write is recorded before the lock is released, so that no other thread writes
+      // a row after it: a thread that waited for the lock, or took it again while the failed
+      // one was not yet scheduled, finds the failure and writes nothing.
+      const std::lock_guard<std::mutex> lock(writing);
+      if (failure) {
+        return;
+      }
+      try {
+        write(*c);
+      } catch (...) {
+        fail();
       }
     }
   };

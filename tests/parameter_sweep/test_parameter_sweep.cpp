@@ -210,6 +210,8 @@ TEST(SweepRun, ThreadsEqualSerial) {
 // An exception of one thread (here the progress callback of the third row, on 2 threads) ends
 // the sweep with that exception once both threads have stopped, and no further point is handed
 // out: at most one more row (the other thread's point in progress) than the 3 written before it.
+// (The failed write is recorded under the writing lock: before, the other thread could take the
+// lock again and again while the failed one waited to be scheduled, 13 rows more in one CI run.)
 TEST(SweepRun, ThreadExceptionStopsTheSweep) {
   const fs::path dir = fresh_dir("thread-throws");
   sweep::Options o;
