@@ -66,6 +66,7 @@ void BM_FrozenEigenAnalysis40(benchmark::State& state) { frozen_eigen_analysis(s
 void BM_Table5_1Sweep40(benchmark::State& state) {
   const flexb::stab::FrozenFamily f = family(40);
   long solves = 0;
+  long near = 0;
   std::size_t found = 0;
   for (auto _ : state) {
     flexb::stab::SweepOptions o;
@@ -76,10 +77,12 @@ void BM_Table5_1Sweep40(benchmark::State& state) {
     const std::vector<double> statics =
         flexb::stab::static_critical_values(f, 0.0, 37.0, 740, 1e-12);
     solves = r.eigen_solves;
+    near = r.near_solves;
     found = r.critical.size() + statics.size();
     benchmark::DoNotOptimize(found);
   }
   state.counters["eigen_solves"] = static_cast<double>(solves);
+  state.counters["near_solves"] = static_cast<double>(near);
   state.counters["values"] = static_cast<double>(found);
 }
 

@@ -20,5 +20,5 @@ else()
   find_library(FLEXB_LAPACKE_LIBRARY lapacke REQUIRED)
   set(flexb_lapack ${FLEXB_LAPACKE_LIBRARY})
 endif()
-flexb_module(NAME linear_solvers SOURCES linear_solvers.cpp step_solver.cpp
+flexb_module(NAME linear_solvers SOURCES linear_solvers.cpp near_eigen.cpp step_solver.cpp
              USES linear_algebra contracts EXTERNAL Eigen3::Eigen "${flexb_lapack}")

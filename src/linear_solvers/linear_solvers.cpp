@@ -287,14 +287,18 @@ SymmetricEigenvalues banded_generalized_eigenvalues(const Matrix& k, const Matri
 
 namespace {
 
-// Eigenvalues only, by LAPACK (Anderson et al. 1999): the Hessenberg reduction dgehrd, then the
-// double-shift QR of dlahqr without the Schur form (wantt = wantz = false), which updates only
-// the active window — Eigen's RealSchur forms the whole quasi-triangular T even when no vectors
-// are wanted, about twice the work. dlahqr rather than dhseqr: above n = 75 dhseqr switches to
-// the multi-shift sweeps with aggressive early deflation, whose matrix products with a
-// reference BLAS cost more than they save at the sizes here (2n ≤ a few hundred). LAPACK is
-// compiled optimised whatever flexb's build (the test build runs the sweeps' eigenvalues under
-// the sanitizers). The caller balances (balance() below).
+// Eigenvalues only: the Householder reduction to Hessenberg form by Eigen's
+// HessenbergDecomposition (Golub & Van Loan 2013, Alg. 7.4.2), then LAPACK's (Anderson et al.
+// 1999) double-shift QR dlahqr without the Schur form (wantt = wantz = false), which updates
+// only the active window — Eigen's RealSchur forms the whole quasi-triangular T even when no
+// vectors are wanted, about twice the work. Eigen's reduction rather than LAPACK's dgehrd: the
+// blocked dgehrd spends its time in the reference BLAS's dgemv, dger and dgemm, and took 2.6 ms
+// at n = 160 against Eigen's vectorised 1.1 ms (NFR-STAB-3; 47 % of the 40-element sweep was
+// dgehrd). dlahqr rather than dhseqr: above n = 75 dhseqr switches to the multi-shift sweeps
+// with aggressive early deflation, whose matrix products with a reference BLAS cost more than
+// they save at the sizes here (2n ≤ a few hundred). LAPACK is compiled optimised whatever
+// flexb's build (the test build runs the sweeps' eigenvalues under the sanitizers). The caller
+// balances (balance() below).
 extern "C" void dlahqr_(const lapack_int* wantt, const lapack_int* wantz, const lapack_int* n,
                         const lapack_int* ilo, const lapack_int* ihi, double* h,
                         const lapack_int* ldh, double* wr, double* wi, const lapack_int* iloz,
@@ -303,16 +307,8 @@ extern "C" void dlahqr_(const lapack_int* wantt, const lapack_int* wantz, const 
 
 GeneralEigenResult lapack_eigenvalues(const Matrix& a) {
   GeneralEigenResult result;
-  Matrix h = a;
   const auto n = static_cast<lapack_int>(a.rows());
-  Vector tau(std::max<Index>(a.rows() - 1, 1));
-  if (LAPACKE_dgehrd(LAPACK_COL_MAJOR, n, 1, n, h.data(), n, tau.data()) != 0) {
-    result.status = Status::numerical_issue;
-    return result;
-  }
-  for (Index j = 0; j + 2 < a.rows(); ++j) {
-    h.col(j).tail(a.rows() - j - 2).setZero();  // the reflectors below the subdiagonal
-  }
+  Matrix h = Eigen::HessenbergDecomposition<Matrix>(a).matrixH();  // zero below the subdiagonal
   Vector wr(a.rows());
   Vector wi(a.rows());
   const lapack_int no = 0;

@@ -2,8 +2,9 @@
 // Secret: which factorisations and eigen-solvers are used (Eigen's partial-pivot LU, LLᵀ,
 // GeneralizedSelfAdjointEigenSolver, SelfAdjointEigenSolver, EigenSolver, the Padé
 // matrix exponential; LAPACK's banded LU gbtrf, the symmetric banded eigen-solver sbgv and the
-// SVD gesvd through LAPACKE, the Hessenberg reduction gehrd and QR lahqr for eigenvalues only)
-// and how their numerical failure is detected.
+// SVD gesvd through LAPACKE, Eigen's Hessenberg reduction and LAPACK's QR lahqr for eigenvalues
+// only; shift-and-invert subspace iteration with Eigen's complex LU for the eigenvalues of a
+// quadratic pencil nearest a shift) and how their numerical failure is detected.
 //
 // After Eigen: numerical failure is a returned Status, misuse (wrong dimensions, non-finite
 // input) is an InvalidArgument exception naming the offending value.
@@ -195,8 +196,32 @@ struct GeneralEigenResult {
 };
 
 /// A v = λ v for a real square A (real Schur form, then back-substitution when vectors wanted;
-/// eigenvalues only: LAPACK's dgehrd and dlahqr).
+/// eigenvalues only: Eigen's Hessenberg reduction and LAPACK's dlahqr).
 [[nodiscard]] GeneralEigenResult general_eigen(const Matrix& a, bool compute_eigenvectors);
+
+/// The eigenvalues of the quadratic pencil (λ²M + λC + K) x = 0 nearest a shift, as a small
+/// matrix: D = [0 I; −M⁻¹K −M⁻¹C] (5.4) restricted to the invariant subspace of its `count`
+/// eigenvalues nearest σ. The eigenvalues of h are those λ, and its trace and determinant are
+/// their sum and product, accurate to the residual of the subspace even where two of them
+/// coalesce (a defective double λ, whose eigenvalues a QR solver gives only to O(√ε)).
+struct NearEigenResult {
+  Status status = Status::numerical_issue;
+  ComplexMatrix h;     ///< count × count, the restriction of D (same units as λ: 1/s)
+  int iterations = 0;  ///< subspace iterations made
+};
+
+/// Subspace iteration with (D − σI)⁻¹ (Saad 2011, Sec. 5.2 and 5.3), applied through the LU of
+/// the n × n pencil Q(σ) = σ²M + σC + K: (D − σI)[x; y] = [a; b] is
+/// x = −Q(σ)⁻¹(M b + (C + σM) a), y = a + σ x, so M⁻¹ is never formed; the pencil is Jacobi
+/// scaled by diag(1/√|M_ii|) and the state is [x; y/ν] with ν = |σ| (similarities that keep
+/// the eigenvalues and make them independent of the units, down to L = 1e-12 m). Converged when the
+/// relative residual ‖T Z − Z G‖ / ‖T Z‖ of the orthonormal basis Z (G = Zᴴ T Z, T = (D − σI)⁻¹)
+/// is ≤ 1e-13, or ≤ 1e-10 and no longer halving; then h = σI + G⁻¹. Its speed is the ratio
+/// |λ_count − σ| / |λ_count+1 − σ| per iteration. status numerical_issue when Q(σ) is singular
+/// (σ an eigenvalue) or G is, no_convergence after 60 iterations.
+/// Pre: M, C, K square, of one size n ≥ 1, finite; σ finite; 1 ≤ count ≤ 2n (InvalidArgument).
+[[nodiscard]] NearEigenResult quadratic_eigen_near(const Matrix& m, const Matrix& c,
+                                                   const Matrix& k, Complex sigma, Index count);
 
 /// Balances A in place for its eigenvalues: A ← S⁻¹ A S with S diagonal of powers of 2
 /// (Parlett & Reinsch 1969; LAPACK's gebal without permutations), so that row and column norms

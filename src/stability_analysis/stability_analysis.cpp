@@ -97,6 +97,9 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kClassifyTol = 1e-9;  // relative zero / coincidence test of classify_sides
+// Two eigenvalues found by shifts at two targets are one found twice when they agree to this
+// (relative): far below any pair's separation at U ± δ of an event, far above round-off.
+constexpr double kDistinctTol = 1e-6;
 // A complex eigenvalue counts as on the imaginary axis when |Re λ| ≤ kAxisTol·|λ| (or the
 // absolute noise): the real parts of a conservative gyroscopic system's eigenvalues are zero in
 // exact arithmetic and of order ε·cond·‖D‖ computed, well below 1e-6·|λ|; a real part that
@@ -150,6 +153,20 @@ public:
     return true;
   }
 
+  /// The restriction of D at U to the invariant subspace of its count eigenvalues nearest
+  /// sigma (la::quadratic_eigen_near). False when the subspace iteration fails (the caller
+  /// then takes the full spectrum).
+  bool near(const double U, const la::Complex sigma, const la::Index count, la::ComplexMatrix& h) {
+    family_(U, sys_);
+    ++near_solves_;
+    la::NearEigenResult r = la::quadratic_eigen_near(sys_.M, sys_.C, sys_.K, sigma, count);
+    if (r.status != la::Status::success) {
+      return false;
+    }
+    h = std::move(r.h);
+    return true;
+  }
+
   /// det(S K_eq(U) S), S fixed by set_scaling().
   double determinant(const double U) {
     family_(U, sys_);
@@ -160,6 +177,8 @@ public:
   [[nodiscard]] const std::string& message() const { return message_; }
   /// Eigen-analyses of D made so far.
   [[nodiscard]] long eigen_solves() const { return eigen_solves_; }
+  /// Subspace iterations for the eigenvalues nearest a shift made so far.
+  [[nodiscard]] long near_solves() const { return near_solves_; }
 
 private:
   void fail(const double U, const char* what) {
@@ -174,6 +193,7 @@ private:
   la::Vector scale_;
   std::string message_;
   long eigen_solves_ = 0;
+  long near_solves_ = 0;
 };
 
 /// Root of f on [a, b] with f(a), f(b) of opposite signs (toms748, Boost.Math).
@@ -795,13 +815,21 @@ private:
   /// ok = false and returns 0.
   double cluster_indicator(const Point& a, const Point& b, const la::Index j, const la::Index k,
                            const double U, const Axis axis, bool& ok) {
+    const la::Complex c = on_axis(centre(a, b, j, k, U), axis);
+    la::ComplexMatrix h;
+    if (eval_.near(U, c, 2, h)) {
+      // (λa − λb)² = (λa + λb)² − 4 λa λb from the restriction's trace and determinant.
+      const la::Complex trace = h(0, 0) + h(1, 1);
+      const la::Complex det = h(0, 0) * h(1, 1) - h(0, 1) * h(1, 0);
+      last_cluster_ = {U, 0.5 * trace};
+      return (trace * trace - 4.0 * det).real();
+    }
     la::ComplexVector raw;
     double noise = 0.0;
     if (!eval_.spectrum(U, raw, noise)) {
       ok = false;
       return 0.0;
     }
-    const la::Complex c = on_axis(centre(a, b, j, k, U), axis);
     const auto [x, y] = pick_two(raw, c, c);
     last_cluster_ = {U, 0.5 * (x + y)};
     return coalescence_indicator(x, y);
@@ -884,14 +912,19 @@ private:
   bool hopf(const Point& a, const Point& b, const la::Index j, const int partner) {
     bool ok = true;
     const auto indicator = [&](const double U) {
+      const double s = (U - a.U) / (b.U - a.U);
+      const la::Complex target = lerp(a.lam(j), b.lam(j), s);
+      la::ComplexMatrix h;
+      if (eval_.near(U, target, 1, h)) {
+        return h(0, 0).real();
+      }
       la::ComplexVector raw;
       double n = 0.0;
       if (!eval_.spectrum(U, raw, n)) {
         ok = false;
         return 0.0;
       }
-      const double s = (U - a.U) / (b.U - a.U);
-      return raw(nearest(raw, lerp(a.lam(j), b.lam(j), s), -1)).real();
+      return raw(nearest(raw, target, -1)).real();
     };
     CriticalValue e;
     e.type = EventType::hopf;
@@ -910,18 +943,62 @@ private:
     events_.push_back(e);
   }
 
+  /// The two eigenvalues nearest the targets ta and tb at U from shifts alone: of a cluster
+  /// (a coalescence: the two nearest their mean), else one per target. False when a subspace
+  /// iteration fails or both targets find one eigenvalue.
+  bool near_pair(const double U, const la::Complex ta, const la::Complex tb, const bool cluster,
+                 la::Complex& x, la::Complex& y) {
+    la::ComplexMatrix h;
+    if (cluster) {
+      if (!eval_.near(U, 0.5 * (ta + tb), 2, h)) {
+        return false;
+      }
+      const la::Complex half = 0.5 * (h(0, 0) + h(1, 1));
+      const la::Complex root = std::sqrt(half * half - (h(0, 0) * h(1, 1) - h(0, 1) * h(1, 0)));
+      x = half + root;
+      y = half - root;
+      return true;
+    }
+    la::ComplexMatrix hy;
+    if (!eval_.near(U, ta, 1, h) || !eval_.near(U, tb, 1, hy)) {
+      return false;
+    }
+    x = h(0, 0);
+    y = hy(0, 0);
+    // Two eigenvalues, not one found twice (the full spectrum's pick excludes the first).
+    return std::abs(x - y) > kDistinctTol * std::max(std::abs(x), std::abs(y));
+  }
+
   [[nodiscard]] PhasePortrait portrait_at(const double U, const Point& a, const Point& b,
-                                          const int ia, const int ib) {
+                                          const int ia, const int ib, const bool cluster) {
+    const double s = (U - a.U) / (b.U - a.U);
+    const la::Complex ta = lerp(a.lam(ia), b.lam(ia), s);
+    const la::Complex tb = lerp(a.lam(ib), b.lam(ib), s);
+    // The pair is well separated from the event at U ± δ: its values are accurate to a small
+    // multiple of ε relative to their size, or to the eigenvalue noise of D (that of the
+    // step's ends when D is not formed).
+    const auto portrait = [](const la::Complex x, const la::Complex y, const double noise) {
+      return classify(x, y, std::max(kClassifyTol * std::max(std::abs(x), std::abs(y)), noise));
+    };
+    la::Complex x;
+    la::Complex y;
+    if (near_pair(U, ta, tb, cluster, x, y)) {
+      // D is real: an eigenvalue whose imaginary part is within the noise is real (the
+      // complex shift's round-off; the real QR gives it exactly real).
+      const double noise = std::max(a.noise, b.noise);
+      const auto real_within = [&](const la::Complex z) {
+        const bool real = std::abs(z.imag()) <= std::max(kClassifyTol * std::abs(z), 4.0 * noise);
+        return real ? la::Complex(z.real(), 0.0) : z;
+      };
+      return portrait(real_within(x), real_within(y), noise);
+    }
     la::ComplexVector raw;
     double noise = 0.0;
     if (!eval_.spectrum(U, raw, noise)) {
       return PhasePortrait::degenerate;
     }
-    const double s = (U - a.U) / (b.U - a.U);
-    const auto [x, y] = pick_two(raw, lerp(a.lam(ia), b.lam(ia), s), lerp(a.lam(ib), b.lam(ib), s));
-    // The pair is well separated from the event at U ± δ: its values are accurate to a small
-    // multiple of ε relative to their size.
-    return classify(x, y, std::max(kClassifyTol * std::max(std::abs(x), std::abs(y)), noise));
+    const auto [px, py] = pick_two(raw, ta, tb);
+    return portrait(px, py, noise);
   }
 
   void classify_sides(CriticalValue& e, const Point& a, const Point& b) {
@@ -929,8 +1006,9 @@ private:
     const double delta = std::min(1e-4 * std::max(1.0, std::abs(e.U)), 0.25 * span);
     const Point& lo = a.U < b.U ? a : b;
     const Point& hi = a.U < b.U ? b : a;
-    e.before = portrait_at(e.U - delta, lo, hi, e.first - 1, e.second - 1);
-    e.after = portrait_at(e.U + delta, lo, hi, e.first - 1, e.second - 1);
+    const bool cluster = e.type == EventType::coalescence;
+    e.before = portrait_at(e.U - delta, lo, hi, e.first - 1, e.second - 1, cluster);
+    e.after = portrait_at(e.U + delta, lo, hi, e.first - 1, e.second - 1, cluster);
   }
 
   // Conservative systems produce mirror events (the ± real pairs coalesce together): one entry
@@ -991,6 +1069,7 @@ StabilityResult sweep(const FrozenFamily& family, const SweepOptions& options) {
   if (!tracker.start()) {
     result.message = eval.message();
     result.eigen_solves = eval.eigen_solves();
+    result.near_solves = eval.near_solves();
     return result;
   }
   locator.start(tracker);
@@ -999,11 +1078,13 @@ StabilityResult sweep(const FrozenFamily& family, const SweepOptions& options) {
     if (!tracker.advance(h) || !locator.detect(tracker)) {
       result.message = eval.message();
       result.eigen_solves = eval.eigen_solves();
+      result.near_solves = eval.near_solves();
       return result;
     }
   }
   result.status = la::Status::success;
   result.eigen_solves = eval.eigen_solves();
+  result.near_solves = eval.near_solves();
   result.critical = locator.events();
   for (const Point& p : tracker.points()) {
     result.loci.U.push_back(p.U);

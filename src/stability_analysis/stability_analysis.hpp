@@ -121,6 +121,9 @@ struct StabilityResult {
   /// Eigen-analyses of D made by the sweep (tracker, locator and classification together): the
   /// sweep's cost in a count that does not depend on the machine's load.
   long eigen_solves = 0;
+  /// Evaluations of a critical value's indicator by the eigenvalues nearest a shift alone
+  /// (la::quadratic_eigen_near) instead of an eigen-analysis of D.
+  long near_solves = 0;
 };
 
 /// Sweeps U from options.U_begin to options.U_end, tracks every eigenvalue branch and locates,

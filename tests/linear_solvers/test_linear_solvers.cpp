@@ -8,6 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include <Eigen/LU>  // determinant of the small restriction h
 
 namespace la = flexb::la;
 using flexb::testing::kSolverRoundOff;
@@ -491,4 +496,136 @@ TEST(LinearSolvers, StepSolverFactorsBandStorageAsTheDenseMatrix) {
   bad.column(5)[6] = NAN;  // not in the last column: a later column's norm must not hide it
   EXPECT_THROW(solver.factor(bad), flexb::InvalidArgument);
   EXPECT_THROW(solver.factor(bad.to_dense(), 3, 3), flexb::InvalidArgument);
+}
+
+namespace {
+// D = [0 I; −M⁻¹K −M⁻¹C] (5.4), formed densely, for comparison with the shift-and-invert path.
+la::Matrix state_matrix(const la::Matrix& m, const la::Matrix& c, const la::Matrix& k) {
+  const la::Index n = m.rows();
+  la::Matrix d = la::zeros(2 * n, 2 * n);
+  d.topRightCorner(n, n) = la::identity(n);
+  const la::LuSolver lu(m);
+  d.bottomLeftCorner(n, n) = -lu.solve(k);
+  d.bottomRightCorner(n, n) = -lu.solve(c);
+  return d;
+}
+
+// The sum and product of the count eigenvalues of D nearest sigma, from the dense QR.
+std::pair<la::Complex, la::Complex> nearest_sum_product(const la::Matrix& d, const la::Complex sigma,
+                                                        const la::Index count) {
+  const auto e = la::general_eigen(d, false);
+  std::vector<la::Complex> v(e.eigenvalues.data(), e.eigenvalues.data() + e.eigenvalues.size());
+  std::sort(v.begin(), v.end(), [&](const la::Complex a, const la::Complex b) {
+    return std::abs(a - sigma) < std::abs(b - sigma);
+  });
+  la::Complex sum = 0.0;
+  la::Complex product = 1.0;
+  for (la::Index i = 0; i < count; ++i) {
+    sum += v[static_cast<std::size_t>(i)];
+    product *= v[static_cast<std::size_t>(i)];
+  }
+  return {sum, product};
+}
+}  // namespace
+
+// Identity on random pencils (Eigen's style): M symmetric positive definite, C and K general,
+// n = 6. For shifts beside each eigenvalue of D and at their real parts, and each count of 1 to
+// 3 whose nearest eigenvalues are set apart from the next (distance ratio ≤ 0.5, so that the
+// iteration converges and the set is unambiguous), h's trace and determinant are the sum and
+// product of the eigenvalues of D nearest σ. Tolerance 1e-10 relative: the QR eigenvalues of
+// the reference carry ε‖D‖ times their condition (‖D‖ ≈ 10).
+// @req R-LA-5
+TEST(QuadraticEigenNear, TraceAndDeterminantAreTheNearestEigenvaluesOfD) {
+  const la::Index n = 6;
+  const la::Matrix m = random_spd(n);
+  const la::Matrix c = la::Matrix::Random(n, n);
+  const la::Matrix k = random_spd(n) + la::Matrix::Random(n, n);
+  const la::Matrix d = state_matrix(m, c, k);
+  const auto e = la::general_eigen(d, false);
+  ASSERT_EQ(e.status, la::Status::success);
+  int compared = 0;
+  for (la::Index i = 0; i < e.eigenvalues.size(); ++i) {
+    const la::Complex l = e.eigenvalues(i);
+    for (const la::Complex sigma : {l + la::Complex(0.01, 0.02), la::Complex(l.real(), 0.0)}) {
+      std::vector<double> dist;
+      for (la::Index j = 0; j < e.eigenvalues.size(); ++j) {
+        dist.push_back(std::abs(e.eigenvalues(j) - sigma));
+      }
+      std::sort(dist.begin(), dist.end());
+      for (la::Index count = 1; count <= 3; ++count) {
+        if (dist[static_cast<std::size_t>(count - 1)] > 0.5 * dist[static_cast<std::size_t>(count)]) {
+          continue;
+        }
+        const la::NearEigenResult r = la::quadratic_eigen_near(m, c, k, sigma, count);
+        ASSERT_EQ(r.status, la::Status::success) << sigma << " " << count;
+        ASSERT_EQ(r.h.rows(), count);
+        EXPECT_GE(r.iterations, 1);
+        const auto [sum, product] = nearest_sum_product(d, sigma, count);
+        const la::Complex det = r.h.determinant();
+        EXPECT_LE(std::abs(r.h.trace() - sum), 1e-10 * std::max(1.0, std::abs(sum))) << sigma;
+        EXPECT_LE(std::abs(det - product), 1e-10 * std::max(1.0, std::abs(product))) << sigma;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 12);  // every eigenvalue at least once (12 of D)
+}
+
+// A critically damped mode (ω = 3 rad/s: c = 2ω, k = ω², a defective double λ = −ω) beside an
+// oscillatory one, both rotated by an orthogonal Q so that no matrix is diagonal (M = I). Near
+// σ = −ω + 0.05 the two nearest eigenvalues are the defective pair: tr h = −2ω and
+// tr(h)² − 4 det h = (λa − λb)² = 0 within 64 ε ω² (the residual-limited sum and product; the
+// pair itself is O(√ε) sensitive, 1e-8 apart in the QR of D).
+// @req R-LA-5
+TEST(QuadraticEigenNear, DefectivePairKeepsItsSymmetricFunctions) {
+  const double omega = 3.0;
+  la::Matrix q(2, 2);
+  q << 0.6, -0.8, 0.8, 0.6;
+  la::Matrix c0 = la::zeros(2, 2);
+  la::Matrix k0 = la::zeros(2, 2);
+  c0(0, 0) = 2.0 * omega;
+  k0(0, 0) = omega * omega;
+  c0(1, 1) = 0.1;
+  k0(1, 1) = 100.0;
+  const la::Matrix c = q.transpose() * c0 * q;
+  const la::Matrix k = q.transpose() * k0 * q;
+  const la::NearEigenResult r =
+      la::quadratic_eigen_near(la::identity(2), c, k, la::Complex(-omega + 0.05, 0.0), 2);
+  ASSERT_EQ(r.status, la::Status::success);
+  const la::Complex tr = r.h.trace();
+  const la::Complex indicator = tr * tr - 4.0 * r.h.determinant();
+  const double eps = std::numeric_limits<double>::epsilon();
+  EXPECT_NEAR(tr.real(), -2.0 * omega, 64.0 * eps * omega);
+  EXPECT_LE(std::abs(indicator), 64.0 * eps * omega * omega);
+}
+
+// Failures are a status: a shift that is an eigenvalue (M = I, C = 0, K = diag(4, 9): λ = ±2i,
+// ±3i; σ = 2i makes σ²M + K singular) is numerical_issue; a shift at the same distance from
+// every eigenvalue (K = I: λ = ±i, each double; σ = 0) leaves one vector turning for ever,
+// no_convergence. Each pre-condition violated throws.
+// @req R-LA-5
+TEST(QuadraticEigenNear, FailuresAreStatusesAndMisuseThrows) {
+  la::Matrix k = la::zeros(2, 2);
+  k(0, 0) = 4.0;
+  k(1, 1) = 9.0;
+  const la::Matrix zero = la::zeros(2, 2);
+  EXPECT_EQ(la::quadratic_eigen_near(la::identity(2), zero, k, la::Complex(0.0, 2.0), 1).status,
+            la::Status::numerical_issue);
+  const la::NearEigenResult turning =
+      la::quadratic_eigen_near(la::identity(2), zero, la::identity(2), la::Complex(0.0, 0.0), 1);
+  EXPECT_EQ(turning.status, la::Status::no_convergence);
+  EXPECT_EQ(turning.iterations, 60);
+  const la::Matrix i2 = la::identity(2);
+  EXPECT_THROW((void)la::quadratic_eigen_near(i2, la::identity(3), i2, 0.0, 1),
+               flexb::InvalidArgument);
+  EXPECT_THROW((void)la::quadratic_eigen_near(la::zeros(0, 0), la::zeros(0, 0), la::zeros(0, 0),
+                                              0.0, 1),
+               flexb::InvalidArgument);
+  la::Matrix nan = i2;
+  nan(1, 0) = std::nan("");
+  EXPECT_THROW((void)la::quadratic_eigen_near(i2, nan, i2, 0.0, 1), flexb::InvalidArgument);
+  EXPECT_THROW((void)la::quadratic_eigen_near(i2, i2, i2, la::Complex(HUGE_VAL, 0.0), 1),
+               flexb::InvalidArgument);
+  EXPECT_THROW((void)la::quadratic_eigen_near(i2, i2, i2, 0.0, 0), flexb::InvalidArgument);
+  EXPECT_THROW((void)la::quadratic_eigen_near(i2, i2, i2, 0.0, 5), flexb::InvalidArgument);
 }

@@ -65,6 +65,38 @@ TEST(StabilityHardCases, CriticalValuesReproducibleFromEitherSide) {
   EXPECT_GE(vt::of_type(up, stab::EventType::coalescence).size(), 6U);
 }
 
+// The coalescences of the ten-element Table 5.1 sweep do not depend on the sweep's step: steps
+// 0.1, 0.2 and 0.3 put the root-finder's bracket in different places, and every coalescence
+// agrees with the step-0.1 value to 1e-11 relative. Reason for the bound: the indicator comes
+// from the cluster's restriction h (tr h² − 4 det h, R-LA-5), accurate to round-off through the
+// defective point, and TOMS 748 stops at a 2⁻⁴⁰ ≈ 9e-13 relative bracket (tolerance 1e-12).
+// With the pair's QR eigenvalues (O(√ε) each) the same values spread by 5e-11, and by 1.5e-8
+// at 40 elements (now 3e-10 there: the matrices' own round-off).
+// @req R-STAB-4 R-LA-5
+TEST(StabilityHardCases, CoalescencesDoNotDependOnTheSweepStep) {
+  const stab::FrozenFamily f = vt::constant_velocity({}, stab::Direction::extrusion);
+  std::vector<std::vector<double>> values;
+  for (const double step : {0.1, 0.2, 0.3}) {
+    stab::SweepOptions o;
+    o.U_end = 37.0;
+    o.step = step;
+    const stab::StabilityResult r = stab::analyse(f, o);
+    ASSERT_EQ(r.status, la::Status::success) << r.message;
+    std::vector<double> u;
+    for (const stab::CriticalValue& e : vt::of_type(r, stab::EventType::coalescence)) {
+      u.push_back(e.U);
+    }
+    values.push_back(u);
+  }
+  ASSERT_EQ(values[0].size(), 6U);
+  for (std::size_t s = 1; s < values.size(); ++s) {
+    ASSERT_EQ(values[s].size(), values[0].size());
+    for (std::size_t i = 0; i < values[0].size(); ++i) {
+      EXPECT_TRUE(near(values[s][i], values[0][i], 1e-11)) << "step " << s << ", value " << i;
+    }
+  }
+}
+
 // @req R-STAB-13
 TEST(StabilityHardCases, RetractionMirrorsExtrusion) {
   const stab::FrozenFamily ext = vt::constant_velocity({}, stab::Direction::extrusion);
