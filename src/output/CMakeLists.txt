@@ -3,6 +3,10 @@ flexb_module(NAME output SOURCES output.cpp shortest.cpp progress.cpp plot.cpp U
 # shared library loaded at every start (NFR-CLI-1). Its internals are the module's secret.
 find_package(fmt 9 REQUIRED)
 target_link_libraries(flexb_output PRIVATE fmt::fmt-header-only)
+# Dragonbox's full table of cached powers of ten (619 entries of 16 bytes) instead of every
+# 27th entry and a recovery by two 64-bit products per conversion: the same entries, so the
+# same digits, about 20 instructions fewer per double (NFR-OUT-1).
+target_compile_definitions(flexb_output PRIVATE FMT_USE_FULL_CACHE_DRAGONBOX=1)
 
 # The plotter: tools/plot.py run by a Python 3 that has matplotlib. Prefer the interpreter CMake
 # found; fall back to Debian's /usr/bin/python3 (python3-matplotlib) when that one lacks it.

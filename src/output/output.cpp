@@ -197,20 +197,21 @@ CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string> columns)
 }
 
 void CsvWriter::write_line(const std::span<const CsvCell> cells) {
-  std::size_t used = 0;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    const std::size_t need = used + 2 + cells[i].max_length();  // a comma, the cell, a newline
-    if (need > line_.size()) {  // grows to the longest row, then never again
-      line_.resize(std::max(2 * line_.size(), need));
-    }
-    char* p = line_.data() + used;
-    if (i > 0) {
-      *p++ = ',';
-    }
-    used = static_cast<std::size_t>(cells[i].write_to(p) - line_.data());
+  std::size_t need = 0;  // each cell and the comma or newline after it
+  for (const CsvCell& cell : cells) {
+    need += cell.max_length() + 1;
   }
-  line_[used++] = '\n';
-  out_.write(line_.data(), static_cast<std::streamsize>(used));
+  if (need > line_.size()) {  // grows to the longest row, then never again
+    line_.resize(need);
+  }
+  char* const first = line_.data();
+  char* p = first;
+  for (const CsvCell& cell : cells) {
+    p = cell.write_to(p);
+    *p++ = ',';
+  }
+  p[-1] = '\n';  // in place of the last comma (a row has at least one cell)
+  out_.write(first, static_cast<std::streamsize>(p - first));
 }
 
 void CsvWriter::row(const std::span<const CsvCell> cells) {

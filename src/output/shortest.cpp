@@ -1,6 +1,8 @@
 // The shortest round-trip text of a double (shortest.hpp): Dragonbox's digits, std::to_chars's
 // layout. libstdc++'s std::to_chars (Ryu) takes about 40 ns for a 17-digit double here and
-// Dragonbox's digits about 12 ns, which a history row of four such values feels (NFR-OUT-1).
+// Dragonbox's digits about 12 ns, which a history row of four such values feels (NFR-OUT-1);
+// the digits' text is formed in SSE2 registers and stored in blocks (no load of a block just
+// stored), and write_shortest is compiled flat (Dragonbox inlined into it).
 #include "output/shortest.hpp"
 
 #include <fmt/format.h>
@@ -12,6 +14,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace flexb::out::detail {
 
@@ -38,6 +44,87 @@ constexpr std::array<char, 200> kTwoDigits = [] {
   return t;
 }();
 
+#if defined(__SSE2__)
+
+// x86-64 (SSE2, always there): the digits in vector lanes, all 16 stored at once. About a
+// third fewer instructions than pairs from a table and no chain of dependent divisions.
+
+/// The 8 decimal digits of v < 10^8 in the eight 16-bit lanes, the first digit in lane 0 (W.
+/// Muła, "SSE: conversion integers to decimal representation", 2011): v's two halves x of 4
+/// digits, each in four lanes, divided by 1000, 100, 10 and 1 at once by the high halves of two
+/// products (4x · {8389, 5243, 13108, 2^15} / 2^16, then · {2^7, 2^11, 2^13, 2^15} / 2^16:
+/// floor(x / 10^j) for every x < 10^4; checked for every v < 10^8), then each lane less ten
+/// times the lane before it.
+__m128i eight_digit_lanes(const std::uint32_t v) {
+  const auto high = static_cast<int>(v / 10000U);
+  const auto low = static_cast<int>(v % 10000U);
+  const __m128i halves =  // 4·high, 4·low in lanes 0, 1 (< 2^16: no carry between the lanes)
+      _mm_slli_epi64(_mm_unpacklo_epi16(_mm_cvtsi32_si128(high), _mm_cvtsi32_si128(low)), 2);
+  const __m128i doubled = _mm_unpacklo_epi16(halves, halves);
+  const __m128i spread = _mm_unpacklo_epi32(doubled, doubled);  // 4·high ×4, 4·low ×4
+  constexpr short k2e15 = -32768;  // the bits of 2^15 for the unsigned products
+  const __m128i divisors = _mm_setr_epi16(8389, 5243, 13108, k2e15, 8389, 5243, 13108, k2e15);
+  const __m128i shifts =
+      _mm_setr_epi16(1 << 7, 1 << 11, 1 << 13, k2e15, 1 << 7, 1 << 11, 1 << 13, k2e15);
+  const __m128i quotients = _mm_mulhi_epu16(_mm_mulhi_epu16(spread, divisors), shifts);
+  const __m128i tens_before = _mm_slli_epi64(_mm_mullo_epi16(quotients, _mm_set1_epi16(10)), 16);
+  return _mm_sub_epi16(quotients, tens_before);
+}
+
+/// The 16 decimal digits of v < 10^16 (leading zeros included) as characters in the 16 bytes.
+__m128i sixteen_digits(const std::uint64_t v) {
+  constexpr std::uint64_t k1e8 = 100000000U;
+  const __m128i digits =
+      _mm_packus_epi16(eight_digit_lanes(static_cast<std::uint32_t>(v / k1e8)),
+                       eight_digit_lanes(static_cast<std::uint32_t>(v % k1e8)));
+  return _mm_add_epi8(digits, _mm_set1_epi8('0'));
+}
+
+/// Writes the 16 decimal digits of v < 10^16 at p (leading zeros included) in one store.
+void write_sixteen(char* p, const std::uint64_t v) {
+  const __m128i text = sixteen_digits(v);
+  std::memcpy(p, &text, sizeof text);
+}
+
+/// 16 bytes of ones, then 16 of zeros: from place 16 − j on, ones in the first j bytes.
+constexpr std::array<unsigned char, 32> kFirstBytes = [] {
+  std::array<unsigned char, 32> t{};
+  for (std::size_t i = 0; i < 16; ++i) {
+    t[i] = 0xFFU;
+  }
+  return t;
+}();
+
+/// Ones in the first j bytes (0 ≤ j ≤ 16).
+__m128i first_bytes(const int j) {
+  __m128i mask;
+  std::memcpy(&mask, &kFirstBytes[static_cast<std::size_t>(16 - j)], sizeof mask);
+  return mask;
+}
+
+/// Writes the 17 digits of v < 10^17 with a decimal point after the first k (1 ≤ k ≤ 16) at p
+/// (18 chars). Digits 1 … 16 are stored one place on (where the fraction goes), then over
+/// p + 1 … p + 16 the same register's bytes before the point, the point and the bytes after it
+/// shifted by one: stores only. (Moving the integer part in memory instead loads what was just
+/// stored at another offset, which stalls store forwarding: the hottest instruction of the
+/// history row, NFR-OUT-1.)
+void write_with_point(char* p, const std::uint64_t v, const int k) {
+  constexpr std::uint64_t k1e16 = 10000000000000000U;
+  const std::uint64_t first = v / k1e16;
+  p[0] = static_cast<char>('0' + static_cast<int>(first));
+  const __m128i text = sixteen_digits(v - first * k1e16);  // digits 1 … 16
+  std::memcpy(p + 2, &text, sizeof text);
+  const __m128i before = first_bytes(k - 1);  // digits 1 … k − 1 of text
+  const __m128i through = first_bytes(k);
+  const __m128i point = _mm_andnot_si128(before, _mm_and_si128(through, _mm_set1_epi8('.')));
+  const __m128i shifted = _mm_andnot_si128(through, _mm_slli_si128(text, 1));
+  const __m128i joined =
+      _mm_or_si128(_mm_or_si128(_mm_and_si128(before, text), point), shifted);
+  std::memcpy(p + 1, &joined, sizeof joined);
+}
+
+#else  // other machines: pairs of digits from a table
+
 /// Writes the 8 decimal digits of v < 10^8 at p (leading zeros included): four independent
 /// pairs, not a chain of divisions.
 void write_eight(char* p, const std::uint32_t v) {
@@ -52,14 +139,38 @@ void write_eight(char* p, const std::uint32_t v) {
   pair(p + 6, low % 100U);
 }
 
-/// Writes the 17 decimal digits of v < 10^17 at p (leading zeros included).
-void write_seventeen(char* p, const std::uint64_t v) {
+/// Writes the 16 decimal digits of v < 10^16 at p (leading zeros included).
+void write_sixteen(char* p, const std::uint64_t v) {
   constexpr std::uint64_t k1e8 = 100000000U;
-  const std::uint64_t upper = v / k1e8;  // < 10^9
-  p[0] = static_cast<char>('0' + static_cast<int>(upper / k1e8));
-  write_eight(p + 1, static_cast<std::uint32_t>(upper % k1e8));
-  write_eight(p + 9, static_cast<std::uint32_t>(v % k1e8));
+  write_eight(p, static_cast<std::uint32_t>(v / k1e8));
+  write_eight(p + 8, static_cast<std::uint32_t>(v % k1e8));
 }
+
+#endif
+
+/// Writes the 17 decimal digits of v < 10^17 (leading zeros included): the first at lead, the
+/// other 16 from rest on (rest = lead + 1: all in a row; lead + 2: room for a point after the
+/// first).
+void write_seventeen(char* lead, char* rest, const std::uint64_t v) {
+  constexpr std::uint64_t k1e16 = 10000000000000000U;
+  const std::uint64_t first = v / k1e16;
+  *lead = static_cast<char>('0' + static_cast<int>(first));
+  write_sixteen(rest, v - first * k1e16);
+}
+
+#if !defined(__SSE2__)
+
+/// Writes the 17 digits of v < 10^17 with a decimal point after the first k (1 ≤ k ≤ 16) at p
+/// (18 chars): the digits one place on, then those before the point one place back.
+void write_with_point(char* p, const std::uint64_t v, const int k) {
+  write_seventeen(p + 1, p + 2, v);
+  for (int i = 0; i < k; ++i) {
+    p[i] = p[i + 1];
+  }
+  p[k] = '.';
+}
+
+#endif
 
 /// Number of decimal digits of m ≥ 1 (Anderson, "Bit Twiddling Hacks": floor(log10 m) from the
 /// bit width, log10 2 ≈ 1233/4096, corrected by one comparison).
@@ -92,26 +203,21 @@ char* write_fixed(char* p, const std::uint64_t aligned, const int n, const int k
     constexpr std::array<char, 5> kLeading{'0', '.', '0', '0', '0'};
     std::memcpy(p, kLeading.data(), kLeading.size());
     p += 2 - k;
-    write_seventeen(p, aligned);
+    write_seventeen(p, p + 1, aligned);
     return p + n;
   }
   if (k == n) {
-    write_seventeen(p, aligned);
+    write_seventeen(p, p + 1, aligned);
     return p + n;
   }
-  write_seventeen(p + 1, aligned);
-  for (int i = 0; i < k; ++i) {  // the integer part one place left (bytes: a wide load of the
-    p[i] = p[i + 1];             // digits just stored as pairs would stall store forwarding)
-  }
-  p[k] = '.';
+  write_with_point(p, aligned, k);  // 0 < k < n ≤ 17
   return p + n + 1;
 }
 
 /// Scientific form d[.ddd]e±XX of the n digits (left-aligned in the 17 of aligned) and the
 /// decimal exponent e10 of the first.
 char* write_scientific(char* p, const std::uint64_t aligned, const int n, const int e10) {
-  write_seventeen(p + 1, aligned);
-  p[0] = p[1];
+  write_seventeen(p, p + 2, aligned);
   if (n == 1) {
     return write_exponent(p + 1, e10);
   }
@@ -121,7 +227,8 @@ char* write_scientific(char* p, const std::uint64_t aligned, const int n, const 
 
 }  // namespace
 
-char* write_shortest(char* first, const double x) {
+// flatten: Dragonbox's to_decimal inlined (about 130 instructions fewer a history row).
+[[gnu::flatten]] char* write_shortest(char* first, const double x) {
   if (!std::isfinite(x) || x == 0.0) {
     return std::to_chars(first, first + kShortestMax, x).ptr;
   }

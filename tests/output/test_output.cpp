@@ -241,6 +241,42 @@ TEST(FormatDouble, IsStdToCharsTextForEveryKindOfDouble) {
   EXPECT_EQ(differ, 0);
 }
 
+// @req R-OUT-3 NFR-OUT-1
+// Every place of the decimal point and every count of digits: for n = 1 … 17 digits (random,
+// the last not 0) and the point after k = −5 … 22 of them (0.000ddd, d.ddd with the point
+// inside each 8-digit block of the digit writer, the integers, the padded integers that
+// std::to_chars lays out itself, and the scientific forms on both sides), both signs, the text
+// is std::to_chars's. Exact, as above. The digit writer itself (SSE2 lanes or pairs) was
+// checked for every 8-digit block; this drives each layout over it.
+TEST(FormatDouble, EveryPlaceOfThePointAndCountOfDigits) {
+  XorShift next_bits{0xD1B54A32D192ED03ULL};
+  int differ = 0;
+  int checked = 0;
+  for (int n = 1; n <= 17; ++n) {
+    for (int k = -5; k <= 22; ++k) {
+      for (int trial = 0; trial < 20; ++trial) {
+        std::string digits;
+        for (int i = 0; i < n; ++i) {  // the first and the last 1 … 9, the others 0 … 9
+          const bool end = i == 0 || i == n - 1;
+          const auto d = static_cast<int>(next_bits() % (end ? 9U : 10U)) + (end ? 1 : 0);
+          digits += static_cast<char>('0' + d);
+        }
+        const std::string text = "0." + digits + "e" + std::to_string(k);  // 0.d1…dn × 10^k
+        for (const double sign : {1.0, -1.0}) {
+          const double x = sign * std::strtod(text.c_str(), nullptr);
+          ++checked;
+          if (out::format_double(x) != to_chars_text(x) && ++differ <= 10) {
+            ADD_FAILURE() << text << ": " << to_chars_text(x) << " written as "
+                          << out::format_double(x);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 17 * 28 * 20 * 2);
+  EXPECT_EQ(differ, 0);
+}
+
 // @req R-OUT-3
 // Doubles are written in the shortest form that reads back exactly.
 TEST(Json, DoublesRoundTrip) {
