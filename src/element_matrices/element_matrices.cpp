@@ -8,7 +8,9 @@
 
 #include "contracts/contracts.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 namespace flexb::elem {
@@ -153,8 +155,34 @@ StepMoments make_step_moments(const Moments& mo) {
 
 const StepMoments kStepMoments = make_step_moments(kMoments);
 
+/// Bit 63 set when x is infinite or NaN (its exponent all ones: the exponent field plus one in
+/// its lowest place carries into the sign's place only then).
+std::uint64_t non_finite_bit(const double x) {
+  constexpr std::uint64_t kExponent = 0x7FF0000000000000U;
+  constexpr std::uint64_t kExponentUnit = 0x0010000000000000U;
+  return (std::bit_cast<std::uint64_t>(x) & kExponent) + kExponentUnit;
+}
+
+/// Every check of check_inputs passes: the finiteness of the ten inputs at once (integer
+/// operations, no branch each), then the signs.
+bool inputs_pass(const ElementKinematics& kin, const ElementProperties& props,
+                 const ElementTerms& terms) {
+  const std::uint64_t flags =
+      non_finite_bit(kin.l) | non_finite_bit(kin.l_dot) | non_finite_bit(kin.l_ddot) |
+      non_finite_bit(kin.d) | non_finite_bit(kin.d_dot) | non_finite_bit(kin.d_ddot) |
+      non_finite_bit(kin.L_ddot) | non_finite_bit(props.rho_A) | non_finite_bit(props.EI) |
+      non_finite_bit(terms.tip_mass);
+  return (flags >> 63U) == 0U && kin.l > 0.0 && props.rho_A > 0.0 && props.EI >= 0.0 &&
+         terms.tip_mass >= 0.0;
+}
+
 void check_inputs(const ElementKinematics& kin, const ElementProperties& props,
                   const ElementTerms& terms) {
+  // Once per element and step (NFR-INT-4): the checks below, which name the failing input, are
+  // taken only when inputs_pass (the same conditions together) fails.
+  if (inputs_pass(kin, props, terms)) {
+    return;
+  }
   // String literals only: a passing check allocates nothing.
   require(std::isfinite(kin.l) && kin.l > 0.0, kWhere, "l", kin.l, "a finite value > 0 m");
   require_finite(kWhere, "l_dot", kin.l_dot);

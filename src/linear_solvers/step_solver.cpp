@@ -162,6 +162,79 @@ constexpr std::array<BandSolve, sizeof...(K)> band_solve_table(
 constexpr auto kBandLu = band_lu_table(std::make_integer_sequence<Index, kFixedBands>{});
 constexpr auto kBandSolve = band_solve_table(std::make_integer_sequence<Index, kFixedBands>{});
 
+/// The rows of column j within a band of half-bandwidth b: max(0, j − b) … min(n − 1, j + b).
+struct ColumnRows {
+  Index first;
+  Index last;
+};
+ColumnRows column_rows(const Index j, const Index n, const Index b) {
+  return {std::max<Index>(0, j - b), std::min<Index>(n - 1, j + b)};
+}
+
+/// ‖A‖₁ over the band of a (half-bandwidth B, fixed: a full column's loop of 2B + 1 entries
+/// unrolled, NFR-INT-4): each column's |a_ij| summed in the order of i, the largest sum kept
+/// (a NaN sum is kept), as StepSolver::factor's loop for any band.
+template <Index B>
+double band_l1_norm(const BandMatrix& a) {
+  const Index n = a.size();
+  double l1 = 0.0;
+  for (Index j = 0; j < n; ++j) {
+    const double* col = a.column(j);
+    const ColumnRows r = column_rows(j, n, B);
+    double sum = 0.0;
+    if (r.first == j - B && r.last == j + B) {
+      for (Index i = j - B; i <= j + B; ++i) {
+        sum += std::abs(col[i]);
+      }
+    } else {
+      for (Index i = r.first; i <= r.last; ++i) {
+        sum += std::abs(col[i]);
+      }
+    }
+    if (!(sum <= l1) && !std::isnan(l1)) {
+      l1 = sum;
+    }
+  }
+  return l1;
+}
+
+/// A (half-bandwidth B, fixed) to LAPACK's band storage AB(2B + i − j, j), leading dimension
+/// 3B + 1 (the fill-in rows not set: dgbtrf sets them), as factor_banded's loop for any band.
+template <Index B>
+void to_lapack_band(const BandMatrix& a, double* band) {
+  const Index n = a.size();
+  constexpr Index ld = 3 * B + 1;
+  for (Index j = 0; j < n; ++j) {
+    const double* col = a.column(j);
+    double* dst = band + (2 * B - j + j * ld);
+    const ColumnRows r = column_rows(j, n, B);
+    if (r.first == j - B && r.last == j + B) {
+      for (Index i = j - B; i <= j + B; ++i) {
+        dst[i] = col[i];
+      }
+    } else {
+      for (Index i = r.first; i <= r.last; ++i) {
+        dst[i] = col[i];
+      }
+    }
+  }
+}
+
+using BandNorm = double (*)(const BandMatrix&);
+using BandCopy = void (*)(const BandMatrix&, double*);
+template <Index... K>
+constexpr std::array<BandNorm, sizeof...(K)> band_norm_table(
+    std::integer_sequence<Index, K...> /*k*/) {
+  return {&band_l1_norm<K + 1>...};
+}
+template <Index... K>
+constexpr std::array<BandCopy, sizeof...(K)> band_copy_table(
+    std::integer_sequence<Index, K...> /*k*/) {
+  return {&to_lapack_band<K + 1>...};
+}
+constexpr auto kBandNorm = band_norm_table(std::make_integer_sequence<Index, kFixedBands>{});
+constexpr auto kBandCopy = band_copy_table(std::make_integer_sequence<Index, kFixedBands>{});
+
 }  // namespace
 
 struct StepSolver::Impl {
@@ -222,6 +295,11 @@ void StepSolver::Impl::factor_banded(const Matrix& a) {
 void StepSolver::Impl::factor_banded(const BandMatrix& a) {
   const auto ld = static_cast<Index>(ldab());
   band.resize(static_cast<std::size_t>(ld * n));  // (not cleared: factor_banded(Matrix))
+  if (kl == ku && kl == a.bandwidth() && kl >= 1 && kl <= kFixedBands) {
+    kBandCopy[static_cast<std::size_t>(kl - 1)](a, band.data());  // the loop below, unrolled
+    factor_band_storage();
+    return;
+  }
   for (Index j = 0; j < n; ++j) {  // A(i, j) = a.column(j)[i] to AB(kl + ku + i − j, j)
     const Index i0 = std::max<Index>(0, j - ku);
     const Index i1 = std::min<Index>(n - 1, j + kl);
@@ -324,14 +402,18 @@ void StepSolver::factor(const BandMatrix& a) {
   m.kl = b;
   m.ku = b;
   m.l1_norm = 0.0;
-  for (Index j = 0; j < m.n; ++j) {  // ‖A‖₁ over the band, as factor(A, kl, ku)
-    const double* col = a.column(j);
-    double sum = 0.0;
-    for (Index i = std::max<Index>(0, j - b); i <= std::min<Index>(m.n - 1, j + b); ++i) {
-      sum += std::abs(col[i]);
-    }
-    if (!(sum <= m.l1_norm) && !std::isnan(m.l1_norm)) {  // (a NaN sum is kept)
-      m.l1_norm = sum;
+  if (b == a.bandwidth() && b >= 1 && b <= kFixedBands) {
+    m.l1_norm = kBandNorm[static_cast<std::size_t>(b - 1)](a);  // the loop below, unrolled
+  } else {
+    for (Index j = 0; j < m.n; ++j) {  // ‖A‖₁ over the band, as factor(A, kl, ku)
+      const double* col = a.column(j);
+      double sum = 0.0;
+      for (Index i = std::max<Index>(0, j - b); i <= std::min<Index>(m.n - 1, j + b); ++i) {
+        sum += std::abs(col[i]);
+      }
+      if (!(sum <= m.l1_norm) && !std::isnan(m.l1_norm)) {  // (a NaN sum is kept)
+        m.l1_norm = sum;
+      }
     }
   }
   if (!std::isfinite(m.l1_norm) && !a.to_dense().allFinite()) {

@@ -11,9 +11,10 @@
 #include "contracts/contracts.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <string>
-#include <type_traits>
 #include <utility>
 
 namespace flexb::integ::detail {
@@ -112,45 +113,81 @@ struct Effective {
   double c_k;
 };
 
-/// Column j of a dense or band-stored matrix: col(a, j)[i] = a(i, j) within the band.
+/// Column j of a dense matrix.
 const double* col(const la::Matrix& a, const la::Index j) { return a.col(j).data(); }
 double* col(la::Matrix& a, const la::Index j) { return a.col(j).data(); }
-const double* col(const la::BandMatrix& a, const la::Index j) { return a.column(j); }
+
+/// Bit 63 set when the exponent of x is all ones (x infinite or NaN): the exponent field plus
+/// one in its lowest place carries into the sign's place only then. OR-ed over many values,
+/// integer operations without a chain of floating-point additions (NFR-INT-4).
+std::uint64_t non_finite_bit(const double x) {
+  constexpr std::uint64_t kExponent = 0x7FF0000000000000U;
+  constexpr std::uint64_t kExponentUnit = 0x0010000000000000U;
+  return (std::bit_cast<std::uint64_t>(x) & kExponent) + kExponentUnit;
+}
+bool no_non_finite_bit(const std::uint64_t flags) { return (flags >> 63U) == 0U; }
 
 /// S = c_m M + c_c C + c_k K over the whole band storage (flat: each column's band is
-/// contiguous, and the slots outside the matrix are zero in M, C, K, so zero in S); the sum of
-/// S's entries times 0 (0 when every entry is finite, NaN otherwise).
-double band_storage_combination(const Effective& e, const dyn::BandedSystemMatrices& m,
-                                la::BandMatrix& s) {
+/// contiguous, and the slots outside the matrix are zero in M, C, K, so zero in S); true when
+/// every entry of S is finite.
+bool band_storage_combination(const Effective& e, const dyn::BandedSystemMatrices& m,
+                              la::BandMatrix& s) {
   const double* pm = m.M.data();
   const double* pc = m.C.data();
   const double* pk = m.K.data();
   double* ps = s.data();
-  double sum = 0.0;
+  std::uint64_t flags = 0;
   const la::Index size = s.storage_size();
   for (la::Index k = 0; k < size; ++k) {
     ps[k] = e.c_m * pm[k] + e.c_c * pc[k] + e.c_k * pk[k];
-    sum += ps[k] * 0.0;
+    flags |= non_finite_bit(ps[k]);
   }
-  return sum;
+  return no_non_finite_bit(flags);
+}
+
+/// rhs = F − M a_w − C v_w − K y_w on the band of M, C, K in band storage (a_w only when
+/// with_mass), row by row: each entry's terms in the order of the columns, a column's M, C, K
+/// term in that order, as the dense form takes them column by column (bit for bit the same),
+/// but summed in a register instead of read back from the stored entry after each column (a
+/// load of what the column before stored one entry over, which stalls store forwarding);
+/// true when every entry is finite.
+bool band_storage_rhs(const dyn::BandedSystemMatrices& m, const la::Vector& a_w,
+                      const bool with_mass, const la::Vector& v_w, const la::Vector& y_w,
+                      la::Vector& rhs) {
+  const la::Index n = m.F.size();
+  const la::Index b = m.M.bandwidth();
+  const la::Index step = 2 * b;  // from A(i, j) to A(i, j + 1) in the band storage
+  std::uint64_t flags = 0;
+  for (la::Index i = 0; i < n; ++i) {
+    const BandRows r = band_rows(i, n, b);  // the columns of row i's band
+    const la::Index at = r.first * step + b + i;
+    const double* mi = m.M.data() + at;
+    const double* ci = m.C.data() + at;
+    const double* ki = m.K.data() + at;
+    double sum = m.F(i);
+    for (la::Index j = r.first, k = 0; j <= r.last; ++j, k += step) {
+      if (with_mass) {
+        sum -= mi[k] * a_w(j);
+      }
+      sum -= ci[k] * v_w(j);
+      sum -= ki[k] * y_w(j);
+    }
+    rhs(i) = sum;
+    flags |= non_finite_bit(sum);
+  }
+  return no_non_finite_bit(flags);
 }
 
 /// S and rhs of the step over the band of M, C, K (entries of S outside it are left as they
 /// are: zero); false when an entry of S or rhs is not finite. a_w is used only when with_mass
-/// (α_m ≠ 0). Mats and S: dense (dyn::SystemMatrices, la::Matrix: S and rhs in one pass) or
-/// band storage (dyn::BandedSystemMatrices, la::BandMatrix: S in one flat pass, then rhs);
-/// each entry of S and of rhs takes the same operations in the same order in both.
-template <class Mats, class S>
-bool effective_system(const Effective& e, const Mats& m, const la::Vector& a_w,
+/// (α_m ≠ 0). Dense: S and rhs in one pass. Each entry of S and of rhs takes the same
+/// operations in the same order as in band storage (band_storage_combination, band_storage_rhs).
+bool effective_system(const Effective& e, const dyn::SystemMatrices& m, const la::Vector& a_w,
                       const bool with_mass, const la::Vector& v_w, const la::Vector& y_w,
-                      const la::Index b, S& s, la::Vector& rhs) {
-  constexpr bool kBanded = std::is_same_v<S, la::BandMatrix>;
+                      const la::Index b, la::Matrix& s, la::Vector& rhs) {
   const la::Index n = m.F.size();
   rhs = m.F;
   double sum = 0.0;  // NaN or inf when an entry is
-  if constexpr (kBanded) {
-    sum = band_storage_combination(e, m, s);
-  }
   for (la::Index j = 0; j < n; ++j) {
     const BandRows r = band_rows(j, n, b);
     const double* mj = col(m.M, j);
@@ -165,25 +202,27 @@ bool effective_system(const Effective& e, const Mats& m, const la::Vector& a_w,
         out[i] -= mj[i] * aj;
       }
     }
-    if constexpr (kBanded) {
-      for (la::Index i = r.first; i <= r.last; ++i) {
-        out[i] -= cj[i] * vj;
-        out[i] -= kj[i] * yj;
-      }
-    } else {
-      double* sj = col(s, j);
-      for (la::Index i = r.first; i <= r.last; ++i) {
-        sj[i] = e.c_m * mj[i] + e.c_c * cj[i] + e.c_k * kj[i];
-        out[i] -= cj[i] * vj;
-        out[i] -= kj[i] * yj;
-        sum += sj[i] * 0.0;  // 0 for a finite entry, NaN otherwise
-      }
+    double* sj = col(s, j);
+    for (la::Index i = r.first; i <= r.last; ++i) {
+      sj[i] = e.c_m * mj[i] + e.c_c * cj[i] + e.c_k * kj[i];
+      out[i] -= cj[i] * vj;
+      out[i] -= kj[i] * yj;
+      sum += sj[i] * 0.0;  // 0 for a finite entry, NaN otherwise
     }
   }
   for (la::Index i = 0; i < n; ++i) {
     sum += rhs(i) * 0.0;
   }
   return sum == 0.0;
+}
+
+/// The same in band storage.
+bool effective_system(const Effective& e, const dyn::BandedSystemMatrices& m,
+                      const la::Vector& a_w, const bool with_mass, const la::Vector& v_w,
+                      const la::Vector& y_w, const la::Index /*b: m's*/, la::BandMatrix& s,
+                      la::Vector& rhs) {
+  const bool s_finite = band_storage_combination(e, m, s);
+  return band_storage_rhs(m, a_w, with_mass, v_w, y_w, rhs) && s_finite;
 }
 
 /// A = B on the band of half-bandwidth b (bitwise), both dense.

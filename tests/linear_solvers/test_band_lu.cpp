@@ -84,9 +84,10 @@ void expect_equal_to_lapack(const la::Index n, const int kind, std::mt19937_64& 
 
 // @req R-LA-4 NFR-INT-4
 // Bandwidths 1, 3 (the planar beam), 7 (the spatial beam) and 8, n from k + 1 (the band fills
-// the matrix) to 40, the three kinds of matrix above: the factors, the pivots, info and the
-// solution equal LAPACK's bit for bit (memcmp; no tolerance — the same operations in the same
-// order give the same doubles).
+// the matrix) to 40 and 130 (the 64-element beam's size: many of the solve's blocks of
+// columns held in registers, for every band), the three kinds of matrix above: the factors,
+// the pivots, info and the solution equal LAPACK's bit for bit (memcmp; no tolerance — the
+// same operations in the same order give the same doubles).
 TEST(BandLu, FactorsPivotsAndSolutionsAreLapacksBitForBit) {
   std::mt19937_64 g(20261218);
   for (int kind = 0; kind < 3; ++kind) {
@@ -98,5 +99,9 @@ TEST(BandLu, FactorsPivotsAndSolutionsAreLapacksBitForBit) {
         expect_equal_to_lapack<8>(n, kind, g);
       }
     }
+    expect_equal_to_lapack<1>(130, kind, g);
+    expect_equal_to_lapack<3>(130, kind, g);
+    expect_equal_to_lapack<7>(130, kind, g);
+    expect_equal_to_lapack<8>(130, kind, g);
   }
 }
