@@ -191,9 +191,8 @@ double band_l1_norm(const BandMatrix& a) {
         sum += std::abs(col[i]);
       }
     }
-    if (!(sum <= l1) && !std::isnan(l1)) {
-      l1 = sum;
-    }
+    // (a select, not a branch: which column's sum is the largest is no pattern to predict)
+    l1 = !(sum <= l1) && !std::isnan(l1) ? sum : l1;
   }
   return l1;
 }
