@@ -11,6 +11,7 @@
 #include "contracts/contracts.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cmath>
@@ -157,23 +158,53 @@ bool band_storage_rhs(const dyn::BandedSystemMatrices& m, const la::Vector& a_w,
   const la::Index n = m.F.size();
   const la::Index b = m.M.bandwidth();
   const la::Index step = 2 * b;  // from A(i, j) to A(i, j + 1) in the band storage
+  const la::Index down = 2 * b + 1;  // from A(i, j) to A(i + 1, j + 1)
+  const double* pm = m.M.data();
+  const double* pc = m.C.data();
+  const double* pk = m.K.data();
   std::uint64_t flags = 0;
-  for (la::Index i = 0; i < n; ++i) {
+  la::Index i = 0;
+  const auto one_row = [&] {
     const BandRows r = band_rows(i, n, b);  // the columns of row i's band
     const la::Index at = r.first * step + b + i;
-    const double* mi = m.M.data() + at;
-    const double* ci = m.C.data() + at;
-    const double* ki = m.K.data() + at;
     double sum = m.F(i);
-    for (la::Index j = r.first, k = 0; j <= r.last; ++j, k += step) {
+    for (la::Index j = r.first, k = at; j <= r.last; ++j, k += step) {
       if (with_mass) {
-        sum -= mi[k] * a_w(j);
+        sum -= pm[k] * a_w(j);
       }
-      sum -= ci[k] * v_w(j);
-      sum -= ki[k] * y_w(j);
+      sum -= pc[k] * v_w(j);
+      sum -= pk[k] * y_w(j);
     }
     rhs(i) = sum;
     flags |= non_finite_bit(sum);
+    ++i;
+  };
+  while (i < b && i < n) {  // the first rows, their band cut by the matrix's start
+    one_row();
+  }
+  constexpr la::Index kRows = 4;  // rows at once whose bands are whole: independent chains
+  for (; i + kRows - 1 + b < n; i += kRows) {
+    std::array<double, kRows> sum{m.F(i), m.F(i + 1), m.F(i + 2), m.F(i + 3)};
+    const la::Index at = (i - b) * step + b + i;  // A(i, i − b)
+    for (la::Index c = 0; c <= 2 * b; ++c) {      // column i − b + c of row i, the same
+      const la::Index j = i - b + c;              // offset of the rows below
+      for (la::Index q = 0; q < kRows; ++q) {
+        const la::Index k = at + q * down + c * step;
+        auto& s_q = sum[static_cast<std::size_t>(q)];
+        if (with_mass) {
+          s_q -= pm[k] * a_w(j + q);
+        }
+        s_q -= pc[k] * v_w(j + q);
+        s_q -= pk[k] * y_w(j + q);
+      }
+    }
+    for (la::Index q = 0; q < kRows; ++q) {
+      rhs(i + q) = sum[static_cast<std::size_t>(q)];
+      flags |= non_finite_bit(sum[static_cast<std::size_t>(q)]);
+    }
+  }
+  while (i < n) {  // the last rows
+    one_row();
   }
   return no_non_finite_bit(flags);
 }
