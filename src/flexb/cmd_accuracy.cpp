@@ -353,57 +353,58 @@ int run_accuracy(const AccuracyOptions& o) {
 }  // namespace
 
 Registration register_accuracy(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "accuracy",
+  return make_registration<AccuracyOptions>(
+      app, "accuracy",
       "Work-precision study: error against CPU time for each integrator and step control, "
       "tolerance and element count, with the time and mesh errors separated (the tip "
-      "deflection; of a spatial scene tip y and z, the error the larger of the two)");
-  auto opts = std::make_shared<AccuracyOptions>();
-  add_scene_argument(*cmd, opts->scene);
-  cmd->add_option("--out", opts->out, "Directory for work-precision.csv, .json and .png")
-      ->required()
-      ->check(non_empty_path());
-  cmd->add_option("--elements", opts->elements, "Element counts, ascending (default 2,4,8,16)")
-      ->delimiter(',')
-      ->check(CLI::Range(1, scene::kMaxElements));
-  cmd->add_option("--methods", opts->methods,
-                  "Methods (default all): newmark-constant, newmark-jerk, newmark-error, "
-                  "galpha-constant, galpha-error, radau-constant, radau-error; and auto "
-                  "(not in the default: time.method = \"auto\", its tolerances the tip-error "
-                  "targets 1e-4, 1e-5, ... m)")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"newmark-constant", "newmark-jerk", "newmark-error",
-                             "galpha-constant", "galpha-error", "radau-constant",
-                             "radau-error", "auto"}));
-  cmd->add_option("--rho-inf", opts->rho_infinity, "rho_infinity of generalised-alpha (default 0.8)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--tolerances", opts->tolerances, "Tolerances per method (default 6, >= 5; the peers of --peers run 2 more, two "
-                  "decades tighter: 1e-3 ... 1e-10 by default)")
-      ->check(CLI::Range(5, 30));
-  cmd->add_option("--reference-steps", opts->reference_steps,
-                  "Steps of the finest time reference per time scale min(T_1, L/|dL/dt|) (default 4096, >= 64)")
-      ->check(CLI::Range(64, 1 << 20));
-  cmd->add_option("--min-cpu", opts->min_cpu,
-                  "Repeat each run until it has taken this much CPU time, s (default 0.02)")
-      ->check(CLI::Range(0.0, 60.0));
-  cmd->add_option("--time-scale", opts->time_scale,
-                  "The time scale T the constant steps (T/16, T/32, ...) and the time references "
-                  "are built on, s (default: computed, min(T_1, L/|dL/dt|) over the run; give "
-                  "one to compare two scenes' studies on the same steps)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_flag("--no-plot", opts->no_plot, "Do not draw work-precision.png");
-  cmd->add_flag("--peers", opts->peers,
-                "Also run the peer solvers SUNDIALS CVODE (BDF) and IDA on the same systems "
-                "(methods cvode-bdf, ida) and print the cheapest flexb method's CPU over theirs "
-                "at each time error reached (needs a build with libsundials-dev; exit 2 without). "
-                "Their relative tolerances run two decades beyond flexb's; to reach 1e-9 m on "
-                "test case 1 add --tolerances 7 --reference-steps 8192 (the reference's "
-                "uncertainty, time_references[].uncertainty_m in the JSON, then about 2e-11 m)");
-  opts->analysis.add_to(
-      *cmd, "The plot (drawn unless --no-plot) into FILE, relative to --out unless absolute "
-            "(default work-precision.png)");
-  set_example(*cmd, "flexb accuracy scenes/ch4-yuh-young-tc1.toml --out accuracy-tc1");
-  return {cmd, [opts] { return run_accuracy(*opts); }};
+      "deflection; of a spatial scene tip y and z, the error the larger of the two)",
+      "flexb accuracy scenes/ch4-yuh-young-tc1.toml --out accuracy-tc1",
+      [](CLI::App& cmd, AccuracyOptions& opts) {
+        add_scene_argument(cmd, opts.scene);
+        cmd.add_option("--out", opts.out, "Directory for work-precision.csv, .json and .png")
+            ->required()
+            ->check(non_empty_path());
+        cmd.add_option("--elements", opts.elements, "Element counts, ascending (default 2,4,8,16)")
+            ->delimiter(',')
+            ->check(CLI::Range(1, scene::kMaxElements));
+        cmd.add_option("--methods", opts.methods,
+                       "Methods (default all): newmark-constant, newmark-jerk, newmark-error, "
+                       "galpha-constant, galpha-error, radau-constant, radau-error; and auto "
+                       "(not in the default: time.method = \"auto\", its tolerances the tip-error "
+                       "targets 1e-4, 1e-5, ... m)")
+            ->delimiter(',')
+            ->check(CLI::IsMember({"newmark-constant", "newmark-jerk", "newmark-error",
+                                   "galpha-constant", "galpha-error", "radau-constant",
+                                   "radau-error", "auto"}));
+        cmd.add_option("--rho-inf", opts.rho_infinity, "rho_infinity of generalised-alpha (default 0.8)")
+            ->check(CLI::Range(0.0, 1.0));
+        cmd.add_option("--tolerances", opts.tolerances, "Tolerances per method (default 6, >= 5; the peers of --peers run 2 more, two "
+                       "decades tighter: 1e-3 ... 1e-10 by default)")
+            ->check(CLI::Range(5, 30));
+        cmd.add_option("--reference-steps", opts.reference_steps,
+                       "Steps of the finest time reference per time scale min(T_1, L/|dL/dt|) (default 4096, >= 64)")
+            ->check(CLI::Range(64, 1 << 20));
+        cmd.add_option("--min-cpu", opts.min_cpu,
+                       "Repeat each run until it has taken this much CPU time, s (default 0.02)")
+            ->check(CLI::Range(0.0, 60.0));
+        cmd.add_option("--time-scale", opts.time_scale,
+                       "The time scale T the constant steps (T/16, T/32, ...) and the time references "
+                       "are built on, s (default: computed, min(T_1, L/|dL/dt|) over the run; give "
+                       "one to compare two scenes' studies on the same steps)")
+            ->check(CLI::PositiveNumber);
+        cmd.add_flag("--no-plot", opts.no_plot, "Do not draw work-precision.png");
+        cmd.add_flag("--peers", opts.peers,
+                     "Also run the peer solvers SUNDIALS CVODE (BDF) and IDA on the same systems "
+                     "(methods cvode-bdf, ida) and print the cheapest flexb method's CPU over theirs "
+                     "at each time error reached (needs a build with libsundials-dev; exit 2 without). "
+                     "Their relative tolerances run two decades beyond flexb's; to reach 1e-9 m on "
+                     "test case 1 add --tolerances 7 --reference-steps 8192 (the reference's "
+                     "uncertainty, time_references[].uncertainty_m in the JSON, then about 2e-11 m)");
+        opts.analysis.add_to(
+            cmd, "The plot (drawn unless --no-plot) into FILE, relative to --out unless absolute "
+                  "(default work-precision.png)");
+      },
+      run_accuracy);
 }
 
 }  // namespace flexb::cli

@@ -475,46 +475,47 @@ int run_stability(const StabilityOptions& o) {
 }  // namespace
 
 Registration register_stability(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "stability",
+  return make_registration<StabilityOptions>(
+      app, "stability",
       "Critical values of the frozen system along a sweep of the non-dimensional velocity U "
       "(divergence, coalescence, Hopf; Ch. 5); a spatial scene: option (a) of the spatial "
       "system with the frame's rotation at time.start held, each plane swept apart where the "
-      "planes decouple (U of EI_z)");
-  auto opts = std::make_shared<StabilityOptions>();
-  add_scene_argument(*cmd, opts->scene, "The scene file (TOML) with a [stability] table");
-  cmd->add_flag("--json", opts->json,
-                "Print one JSON object: \"critical\" (label, U, type, eigenvalue, phase portrait "
-                "before and after) in ascending U, \"static_critical\", the sweep's settings");
-  cmd->add_option("--loci", opts->loci,
-                  "Write the tracked eigenvalue loci as CSV: U, then re_j, im_j for each "
-                  "eigenvalue label j");
-  cmd->add_option("--modes", opts->modes,
-                  "Number of lowest modes whose branches are followed for real-axis coalescences "
-                  "(0: every mode; default 3 for a beam as Figs. 5.1-5.3, 2 for a pipe); "
-                  "divergences, Hopf crossings and imaginary-axis collisions are searched among "
-                  "every eigenvalue whatever N")
-      ->check(CLI::Range(0, 1000));
-  cmd->add_option("--step", opts->step,
-                  "Largest sweep step in U (halved where eigenvalue matching is ambiguous)")
-      ->check(CLI::Range(1e-6, 10.0));
-  cmd->add_flag("--richardson", opts->richardson,
-                "Also sweep the scene with 2 and 4 times its elements, match each critical value "
-                "by type and label and extrapolate it (Richardson, order 2 for a beam: the "
-                "order the critical values are verified to converge at; 4 for a pipe); prints "
-                "U on the three meshes, the observed order, the extrapolated value and its error "
-                "bar |R(2n,4n) - R(n,2n)| (JSON: \"richardson\"); a value found on some meshes "
-                "only is listed with the meshes that found it");
-  cmd->add_option("--richardson-csv", opts->richardson_csv,
-                  "Write the extrapolated values of --richardson as CSV (implies --richardson): "
-                  "label, label_base, type, found_on, U_n, U_2n, U_4n, observed_order, "
-                  "extrapolated, error");
-  opts->analysis.add_to(
-      *cmd, "Draw the eigenvalue loci with each critical value marked: beside --loci (its name "
-            "with .png), else loci.png; --plot=FILE: into FILE");
-  set_example(*cmd, "flexb stability scenes/ch5-table5.1-n10.toml --json --loci loci.csv "
-                    "--plot");
-  return {cmd, [opts] { return run_stability(*opts); }};
+      "planes decouple (U of EI_z)",
+      "flexb stability scenes/ch5-table5.1-n10.toml --json --loci loci.csv "
+                    "--plot",
+      [](CLI::App& cmd, StabilityOptions& opts) {
+        add_scene_argument(cmd, opts.scene, "The scene file (TOML) with a [stability] table");
+        cmd.add_flag("--json", opts.json,
+                     "Print one JSON object: \"critical\" (label, U, type, eigenvalue, phase portrait "
+                     "before and after) in ascending U, \"static_critical\", the sweep's settings");
+        cmd.add_option("--loci", opts.loci,
+                       "Write the tracked eigenvalue loci as CSV: U, then re_j, im_j for each "
+                       "eigenvalue label j");
+        cmd.add_option("--modes", opts.modes,
+                       "Number of lowest modes whose branches are followed for real-axis coalescences "
+                       "(0: every mode; default 3 for a beam as Figs. 5.1-5.3, 2 for a pipe); "
+                       "divergences, Hopf crossings and imaginary-axis collisions are searched among "
+                       "every eigenvalue whatever N")
+            ->check(CLI::Range(0, 1000));
+        cmd.add_option("--step", opts.step,
+                       "Largest sweep step in U (halved where eigenvalue matching is ambiguous)")
+            ->check(CLI::Range(1e-6, 10.0));
+        cmd.add_flag("--richardson", opts.richardson,
+                     "Also sweep the scene with 2 and 4 times its elements, match each critical value "
+                     "by type and label and extrapolate it (Richardson, order 2 for a beam: the "
+                     "order the critical values are verified to converge at; 4 for a pipe); prints "
+                     "U on the three meshes, the observed order, the extrapolated value and its error "
+                     "bar |R(2n,4n) - R(n,2n)| (JSON: \"richardson\"); a value found on some meshes "
+                     "only is listed with the meshes that found it");
+        cmd.add_option("--richardson-csv", opts.richardson_csv,
+                       "Write the extrapolated values of --richardson as CSV (implies --richardson): "
+                       "label, label_base, type, found_on, U_n, U_2n, U_4n, observed_order, "
+                       "extrapolated, error");
+        opts.analysis.add_to(
+            cmd, "Draw the eigenvalue loci with each critical value marked: beside --loci (its name "
+                  "with .png), else loci.png; --plot=FILE: into FILE");
+      },
+      run_stability);
 }
 
 }  // namespace flexb::cli

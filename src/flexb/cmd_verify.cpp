@@ -564,39 +564,40 @@ int run_verify(const VerifyOptions& o) {
 }  // namespace
 
 Registration register_verify(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "verify",
+  return make_registration<VerifyOptions>(
+      app, "verify",
       "Reproduce the thesis's published values: one line per check (case, quantity, published, "
       "computed, tolerance, verdict); --hard: the hard-case suite, one row per case (case, "
       "requirement, steps, error estimate, time reached, status, measured, verdict); exit "
-      "status 1 if any check or case fails");
-  auto opts = std::make_shared<VerifyOptions>();
-  cmd->add_flag("--json", opts->json, "Print the checks as one JSON object");
-  cmd->add_option("--report", opts->report,
-                  "Write a Markdown verification report with its plot into this directory "
-                  "(without --chapter: with the hard-case suite, its section and hard-cases.csv)");
-  auto* chapter = cmd->add_option("--chapter", opts->chapter,
-                  "Only the checks of this chapter of the thesis: 3 (element, frequencies), 4 "
-                  "(time integration runs, App. C), 5 (stability tables, App. F, G), 6 (the rotating "
-                  "beam)")
-      ->check(CLI::IsMember({3, 4, 5, 6}));
-  auto* hard = cmd->add_flag(
-      "--hard", opts->hard,
-      "Only the hard-case suite (requirements/SRS.md Sec. 4.5): the cases that must stay "
-      "numerically stable and each numerical defect class fixed before, one row each: case, "
-      "requirement, what is checked, the run's steps, error estimate, time reached and status, "
-      "the measured value against its target and tolerance, pass/FAIL (exit 1 on a FAIL); "
-      "--report without --chapter includes the suite too");
-  cmd->add_flag("--short", opts->short_form,
-                "The hard cases' short forms (fewer elements, shorter spans: seconds under the "
-                "sanitizers), with --hard or --report");
-  hard->excludes(chapter);
-  opts->analysis.add_plot_to(
-      *cmd, "Draw |computed - published| / tolerance of every check: checks.png in --report "
-            "(the report's own; drawn with --report anyway), else in the working directory; "
-            "--plot=FILE: into FILE (relative to --report unless absolute)");
-  set_example(*cmd, "flexb verify --report out/verification");
-  return {cmd, [opts] { return run_verify(*opts); }};
+      "status 1 if any check or case fails",
+      "flexb verify --report out/verification",
+      [](CLI::App& cmd, VerifyOptions& opts) {
+        cmd.add_flag("--json", opts.json, "Print the checks as one JSON object");
+        cmd.add_option("--report", opts.report,
+                       "Write a Markdown verification report with its plot into this directory "
+                       "(without --chapter: with the hard-case suite, its section and hard-cases.csv)");
+        auto* chapter = cmd.add_option("--chapter", opts.chapter,
+                        "Only the checks of this chapter of the thesis: 3 (element, frequencies), 4 "
+                        "(time integration runs, App. C), 5 (stability tables, App. F, G), 6 (the rotating "
+                        "beam)")
+            ->check(CLI::IsMember({3, 4, 5, 6}));
+        auto* hard = cmd.add_flag(
+            "--hard", opts.hard,
+            "Only the hard-case suite (requirements/SRS.md Sec. 4.5): the cases that must stay "
+            "numerically stable and each numerical defect class fixed before, one row each: case, "
+            "requirement, what is checked, the run's steps, error estimate, time reached and status, "
+            "the measured value against its target and tolerance, pass/FAIL (exit 1 on a FAIL); "
+            "--report without --chapter includes the suite too");
+        cmd.add_flag("--short", opts.short_form,
+                     "The hard cases' short forms (fewer elements, shorter spans: seconds under the "
+                     "sanitizers), with --hard or --report");
+        hard->excludes(chapter);
+        opts.analysis.add_plot_to(
+            cmd, "Draw |computed - published| / tolerance of every check: checks.png in --report "
+                  "(the report's own; drawn with --report anyway), else in the working directory; "
+                  "--plot=FILE: into FILE (relative to --report unless absolute)");
+      },
+      run_verify);
 }
 
 }  // namespace flexb::cli

@@ -1,5 +1,6 @@
 // The flexb command: options shared by the subcommands.
 #include "flexb/command.hpp"
+#include "flexb/registry.hpp"
 
 #include "output/output.hpp"
 
@@ -8,6 +9,7 @@
 #include "contracts/contracts.hpp"
 
 #include <csignal>  // also POSIX sigaction (glibc's <signal.h>)
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
@@ -136,6 +138,15 @@ std::string plot_title(const scene::Scene& s) {
 
 void print_written(const std::filesystem::path& file, const bool json) {
   (json ? std::cerr : std::cout) << "wrote " << file.string() << "\n";
+}
+
+void add_options_of_named(const std::vector<Registration>& commands,
+                          const std::vector<std::string>& words) {
+  for (const Registration& c : commands) {
+    if (std::find(words.begin(), words.end(), c.command->get_name()) != words.end()) {
+      c.add_options();
+    }
+  }
 }
 
 std::string version() { return std::string("flexb ") + FLEXB_VERSION + " (" + kBuildCommit + ")"; }

@@ -4,8 +4,9 @@
 //
 //   namespace flexb::cli { Registration register_<name>(CLI::App& app); }
 //
-// which adds the subcommand to app (options, help text, an example) and returns the action to
-// run when it was chosen. src/flexb/CMakeLists.txt finds every cmd_*.cpp and generates the list
+// which adds the subcommand to app (its name and description) and returns what adds its options,
+// help text and example (only when the subcommand is on the command line) and the action to run
+// when it was chosen. src/flexb/CMakeLists.txt finds every cmd_*.cpp and generates the list
 // of registrations; the action's return value is the exit status.
 #pragma once
 
@@ -99,19 +100,22 @@ int print_result(const std::string& text);
 void print_written(const std::filesystem::path& file, bool json = false);
 
 /// The registration every subcommand writes, once: adds the subcommand `name` with its
-/// description, lets add_options(CLI::App&, Options&) declare its options on an Options object
-/// owned by the action (so it outlives parsing), adds the example, and returns the action
-/// `run(const Options&)`. Options must be default-constructible.
-template <class Options, class AddOptions, class Run>
+/// description and returns the action `run(const Options&)` and what adds its options
+/// (Registration::add_options): add_options(CLI::App&, Options&) declaring them on an Options
+/// object owned by the action (so it outlives parsing), then the example. Options must be
+/// default-constructible.
+template <class Options, class AddOptionsTo, class Run>
 [[nodiscard]] Registration make_registration(CLI::App& app, const std::string& name,
                                              const std::string& description,
                                              const std::string& example,
-                                             const AddOptions& add_options, const Run& run) {
+                                             const AddOptionsTo& add_options, const Run& run) {
   CLI::App* command = app.add_subcommand(name, description);
   auto options = std::make_shared<Options>();
-  add_options(*command, *options);
-  set_example(*command, example);
-  return {command, [options, run] { return run(*options); }};
+  return {command, [options, run] { return run(*options); },
+          [command, options, add_options, example] {
+            add_options(*command, *options);
+            set_example(*command, example);
+          }};
 }
 
 // ---- interruption (SIGINT, SIGTERM) --------------------------------------------------------

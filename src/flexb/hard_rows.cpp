@@ -338,6 +338,7 @@ bool empty_out_refused(const fs::path& scene) {
   app.require_subcommand(1);
   const std::vector<Registration> commands = register_all(app);  // owns the options parsed into
   std::vector<std::string> reversed{"", "--out", scene.string(), "run"};  // CLI11's order
+  add_options_of_named(commands, reversed);
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& e) {

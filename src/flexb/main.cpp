@@ -12,6 +12,7 @@
 #include <new>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -76,6 +77,8 @@ int run(const int argc, char** argv) {
              "of each command.\n" +
              std::string(flexb::cli::kDocumentsLine));
   const std::vector<flexb::cli::Registration> commands = flexb::cli::register_all(app);
+  // Only the subcommand named on the command line gets its options (NFR-CLI-1).
+  flexb::cli::add_options_of_named(commands, std::vector<std::string>(argv + 1, argv + argc));
   if (argc > 1 && argv[1][0] != '-') {  // a command word: help, or one of the subcommands
     if (const std::optional<int> status = command_word(app, commands, argc, argv)) {
       return *status;

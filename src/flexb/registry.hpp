@@ -5,6 +5,7 @@
 
 #include "flexb/registration.hpp"
 
+#include <string>
 #include <vector>
 
 namespace flexb::cli {
@@ -12,5 +13,12 @@ namespace flexb::cli {
 /// Registers every subcommand with app (CLI::App is only declared here: the generated
 /// definition compiles without CLI11).
 [[nodiscard]] std::vector<Registration> register_all(CLI::App& app);
+
+/// Adds the options of every subcommand of commands whose name is one of words (the command
+/// line's arguments; a word may name a subcommand without being it, e.g. a value, which only
+/// adds options that are not used): the subcommand CLI11 will parse, or whose help is asked
+/// for, then has them all. Call it once, before parsing.
+void add_options_of_named(const std::vector<Registration>& commands,
+                          const std::vector<std::string>& words);
 
 }  // namespace flexb::cli
