@@ -3,8 +3,9 @@
 # at a time to the other ranks and writes DIR/sweep.csv as they finish; resubmitting the same
 # script continues an interrupted sweep (--resume computes only the points not in the CSV).
 # Submit: sbatch sweep-cluster.slurm      (adjust the partition, the time and the module line)
-# flexb: installed with `cmake --install` (its MPI engine, lib/flexb/libflexb_sweep_mpi.so beside
-# bin/flexb, is loaded under srun/mpirun only), or the build tree's, which finds it there.
+# flexb: installed with `cmake --install` (under srun/mpirun `flexb sweep` replaces itself with
+# bin/flexb-mpi, which loads the MPI engine lib/flexb/libflexb_sweep_mpi.so), or the build
+# tree's, which finds both there.
 #SBATCH --job-name=flexb-sweep
 #SBATCH --nodes=4
 #SBATCH --ntasks-per-node=32          # one rank per core: the analyses are single-threaded

@@ -20,7 +20,8 @@ target_link_libraries(bench_spatial PRIVATE flexb_element_matrices flexb_dynamic
                       flexb_data_base flexb_kinematic_parameters flexb_coordinate_transformation
                       flexb_time_integration benchmark::benchmark_main flexb_warnings)
 add_executable(bench_sweep bench_sweep.cpp)
-target_link_libraries(bench_sweep PRIVATE flexb_parameter_sweep flexb_stability_analysis
+target_link_libraries(bench_sweep PRIVATE flexb_parameter_sweep flexb-sweep-mpi-loader
+                      flexb_stability_analysis
                       flexb_dynamic_equations flexb_data_base benchmark::benchmark_main flexb_warnings)
 target_compile_definitions(bench_sweep PRIVATE FLEXB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(bench_output bench_output.cpp)

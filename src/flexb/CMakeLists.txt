@@ -6,11 +6,11 @@ set(flexb_main_uses problem_definition output verification_catalogue stability_a
                     linear_algebra contracts
                     work_precision time_integration invariants parameter_sweep)
 
-file(GLOB flexb_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-list(SORT flexb_commands)
+file(GLOB flexb-commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+list(SORT flexb-commands)
 set(flexb_declarations "")
 set(flexb_calls "")
-foreach(file IN LISTS flexb_commands)
+foreach(file IN LISTS flexb-commands)
   get_filename_component(stem ${file} NAME_WE)
   string(REGEX REPLACE "^cmd_" "" name ${stem})
   string(APPEND flexb_declarations "Registration register_${name}(CLI::App& app);\n")
@@ -45,28 +45,56 @@ add_library(flexb-commit-header INTERFACE)
 target_include_directories(flexb-commit-header INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(flexb-commit-header flexb-commit-header-update)
 
-add_executable(flexb main.cpp command.cpp run_estimate.cpp hard_rows.cpp stability_richardson.cpp ${flexb_commands} ${CMAKE_CURRENT_BINARY_DIR}/registry.cpp)
+# The command's sources, compiled once for the two programs built from them: flexb, and
+# flexb-mpi, the flexb that runs a sweep under an MPI launcher (mpi_host.hpp).
+add_library(flexb-command OBJECT main.cpp command.cpp run_estimate.cpp hard_rows.cpp
+            stability_richardson.cpp ${flexb-commands} ${CMAKE_CURRENT_BINARY_DIR}/registry.cpp)
 # registry.cpp declares every register_<name>; in a unity batch after the cmd_*.cpp that define
 # them those declarations are redundant (clang-tidy readability-redundant-declaration), so the
 # generated file is compiled on its own.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/registry.cpp PROPERTIES
                             SKIP_UNITY_BUILD_INCLUSION ON)
-target_include_directories(flexb PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(flexb-command PUBLIC ${PROJECT_SOURCE_DIR}/src)
 foreach(u IN LISTS flexb_main_uses)
-  target_link_libraries(flexb PRIVATE flexb_${u})
+  target_link_libraries(flexb-command PUBLIC flexb_${u})
 endforeach()
-target_link_libraries(flexb PRIVATE CLI11::CLI11 flexb_warnings flexb-commit-header)
-target_compile_definitions(flexb PRIVATE FLEXB_VERSION="${PROJECT_VERSION}")
-# The optimised flexb links the C++ standard library statically (NFR-CLI-1): the dynamic loader
-# then maps and relocates libstdc++.so at no start (measured about 1 ms of CPU a start on the
-# loaded test machine: requirements/functional/command.md). Only the Release configuration: the
-# sanitizers of the instrumented builds replace operator new and delete, which a static
-# libstdc++ would define in the program itself. libgcc stays shared: the MPI plugin
-# (src/parameter_sweep) uses the shared libstdc++, and an exception of flexb's code thrown
-# through the plugin's frames (a failed write on rank 0) must be unwound by one unwinder, which
-# a static libgcc in flexb would not share with the plugin (tried: std::terminate).
-target_link_options(flexb PRIVATE $<$<CONFIG:Release>:-static-libstdc++>)
+target_link_libraries(flexb-command PUBLIC CLI11::CLI11 PRIVATE flexb_warnings flexb-commit-header)
+target_compile_definitions(flexb-command PRIVATE FLEXB_VERSION="${PROJECT_VERSION}")
 
-# `cmake --install build/release --prefix /usr/local` (the quick start's last step) puts flexb on
-# PATH; the plotter stays tools/plot.py of this source tree (its path is compiled in).
-install(TARGETS flexb RUNTIME DESTINATION bin)
+# flexb-mpi: the command linked dynamically, as flexb was before it became static; it loads the
+# MPI plugin of src/parameter_sweep (dlopen) when a sweep runs under a launcher. libgcc stays
+# shared: an exception of flexb's code thrown through the plugin's frames (a failed write on
+# rank 0) must be unwound by one unwinder, which a static libgcc would not share with the
+# plugin (tried: std::terminate). The C++ standard library is static in the Release build (one
+# library less to map at its start; the sanitizers of the instrumented builds replace operator
+# new and delete, which a static libstdc++ would define in the program itself).
+add_executable(flexb-mpi mpi_host.cpp)
+target_link_libraries(flexb-mpi PRIVATE flexb-command flexb-sweep-mpi-loader flexb_warnings)
+target_link_options(flexb-mpi PRIVATE $<$<CONFIG:Release>:-static-libstdc++>)
+
+# flexb: every start of every command (NFR-CLI-1). It never loads MPI: `flexb sweep` under a
+# launcher replaces itself by flexb-mpi (execv, mpi_host.cpp), found beside it once installed,
+# else in the build tree. In the Release build it is a static PIE: no dynamic loader maps and
+# relocates libc, libm and libgcc_s at its start, and the unwinder finds the frames through
+# PT_GNU_EH_FRAME's sorted table (a plain -static registers the .eh_frame instead, which the
+# first exception, CLI11's --version or --help, sorted: 1 ms more than the dynamic flexb,
+# measured). A static program must not call dlopen nor the C library's NSS functions (getpwnam,
+# getaddrinfo, ...): the link warns of each, and flexb's link shows none. libgfortran (the static
+# LAPACK) calls the POSIX thread functions through weak references, which a static link leaves
+# null unless another object pulls them in (pthread_mutex_destroy crashed at exit, tried): -u
+# forces those of libgfortran that nothing else needs.
+add_executable(flexb mpi_host.cpp)
+target_link_libraries(flexb PRIVATE flexb-command flexb-sweep-no-engine flexb_warnings)
+target_compile_definitions(flexb PRIVATE FLEXB_MPI_HOST_FILE_NAME="$<TARGET_FILE_NAME:flexb-mpi>"
+                                         FLEXB_MPI_HOST_BUILD_PATH="$<TARGET_FILE:flexb-mpi>")
+set(flexb_static_weak_symbols pthread_cond_broadcast pthread_cond_destroy pthread_cond_init
+    pthread_cond_wait pthread_mutex_destroy pthread_mutex_init)
+list(TRANSFORM flexb_static_weak_symbols PREPEND "LINKER:-u,")
+target_link_options(flexb PRIVATE $<$<CONFIG:Release>:-static-pie ${flexb_static_weak_symbols}>)
+# Building flexb builds the program it hands MPI sweeps to.
+add_dependencies(flexb flexb-mpi)
+
+# `cmake --install build/release --prefix /usr/local` (the quick start's last step) puts flexb
+# (and flexb-mpi beside it) on PATH; the plotter stays tools/plot.py of this source tree (its
+# path is compiled in).
+install(TARGETS flexb flexb-mpi RUNTIME DESTINATION bin)

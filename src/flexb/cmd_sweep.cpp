@@ -7,6 +7,7 @@
 #include "dynamic_equations/beam_system.hpp"
 #include "flexb/analyses.hpp"
 #include "flexb/command.hpp"
+#include "flexb/mpi_host.hpp"
 #include "invariants/invariants.hpp"
 #include "output/output.hpp"
 #include "parameter_sweep/parameter_sweep.hpp"
@@ -18,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace flexb::cli {
@@ -233,6 +235,12 @@ Analysis analysis_of(const SweepOptions& o) {
 }
 
 int run_sweep(const SweepOptions& o) {
+  if (sweep::under_mpi_launcher()) {  // the sweep runs in flexb-mpi (mpi_host.hpp)
+    if (const std::optional<std::string> error = run_in_mpi_host()) {
+      std::cerr << "flexb sweep: " << *error << "\n";
+      return kBadInput;
+    }
+  }
   std::vector<sweep::Axis> axes;
   for (const std::string& text : o.over) {
     axes.push_back(sweep::parse_axis(text));
