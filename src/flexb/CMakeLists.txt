@@ -6,11 +6,11 @@ set(flexb_main_uses problem_definition output verification_catalogue stability_a
                     linear_algebra contracts
                     work_precision time_integration invariants parameter_sweep)
 
-file(GLOB flexb-commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-list(SORT flexb-commands)
+file(GLOB flexb_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+list(SORT flexb_commands)
 set(flexb_declarations "")
 set(flexb_calls "")
-foreach(file IN LISTS flexb-commands)
+foreach(file IN LISTS flexb_commands)
   get_filename_component(stem ${file} NAME_WE)
   string(REGEX REPLACE "^cmd_" "" name ${stem})
   string(APPEND flexb_declarations "Registration register_${name}(CLI::App& app);\n")
@@ -48,7 +48,7 @@ add_dependencies(flexb-commit-header flexb-commit-header-update)
 # The command's sources, compiled once for the two programs built from them: flexb, and
 # flexb-mpi, the flexb that runs a sweep under an MPI launcher (mpi_host.hpp).
 add_library(flexb-command OBJECT main.cpp command.cpp run_estimate.cpp hard_rows.cpp
-            stability_richardson.cpp ${flexb-commands} ${CMAKE_CURRENT_BINARY_DIR}/registry.cpp)
+            stability_richardson.cpp ${flexb_commands} ${CMAKE_CURRENT_BINARY_DIR}/registry.cpp)
 # registry.cpp declares every register_<name>; in a unity batch after the cmd_*.cpp that define
 # them those declarations are redundant (clang-tidy readability-redundant-declaration), so the
 # generated file is compiled on its own.
@@ -90,7 +90,8 @@ target_compile_definitions(flexb PRIVATE FLEXB_MPI_HOST_FILE_NAME="$<TARGET_FILE
 set(flexb_static_weak_symbols pthread_cond_broadcast pthread_cond_destroy pthread_cond_init
     pthread_cond_wait pthread_mutex_destroy pthread_mutex_init)
 list(TRANSFORM flexb_static_weak_symbols PREPEND "LINKER:-u,")
-target_link_options(flexb PRIVATE $<$<CONFIG:Release>:-static-pie ${flexb_static_weak_symbols}>)
+target_link_options(flexb PRIVATE
+                    "$<$<CONFIG:Release>:-static-pie;${flexb_static_weak_symbols}>")
 # Building flexb builds the program it hands MPI sweeps to.
 add_dependencies(flexb flexb-mpi)
 
