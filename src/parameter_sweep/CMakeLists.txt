@@ -33,5 +33,6 @@ install(TARGETS flexb_sweep_mpi LIBRARY DESTINATION lib/flexb)
 target_compile_definitions(flexb-sweep-mpi-loader PRIVATE
   FLEXB_SWEEP_MPI_FILE_NAME="$<TARGET_FILE_NAME:flexb_sweep_mpi>"
   FLEXB_SWEEP_MPI_BUILD_PATH="$<TARGET_FILE:flexb_sweep_mpi>")
-# Every program that loads the engine links the loader: building it builds the plugin.
-add_dependencies(flexb-sweep-mpi-loader flexb_sweep_mpi)
+# Every program of the sweep links this library: building it builds the plugin (a dependency of
+# the object library flexb-sweep-mpi-loader would not reach the programs that link its objects).
+add_dependencies(flexb_parameter_sweep flexb_sweep_mpi)
