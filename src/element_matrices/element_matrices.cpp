@@ -122,12 +122,8 @@ Moments make_moments() {
 }
 
 // Immutable, computed once from the rules (speed, NFR-ASSY-1: an element costs a few dozen
-// 4×4 scalings instead of the quadrature), on the first element's call: a start of flexb that
-// assembles no element computes none (NFR-CLI-1).
-const Moments& moments() {
-  static const Moments kMoments = make_moments();
-  return kMoments;
-}
+// 4×4 scalings instead of the quadrature).
+const Moments kMoments = make_moments();
 
 /// The combined moments of step_matrices: with T_ij = s_i + s_j (s = [0, 1, 0, 1], the power of
 /// l in P), ṁ = ρA l̇ B∘((1 + T)∘A_pp), c2 − c2ᵀ = ρA B∘(l̇ (A_pg − A_pgᵀ) + ḋ (A_p1 − A_p1ᵀ)),
@@ -155,10 +151,7 @@ StepMoments make_step_moments(const Moments& mo) {
           t.cwiseProduct(mo.p_1) - (mo.g_1 + mo.g_1.transpose())};
 }
 
-const StepMoments& step_moments() {
-  static const StepMoments kStepMoments = make_step_moments(moments());
-  return kStepMoments;
-}
+const StepMoments kStepMoments = make_step_moments(kMoments);
 
 void check_inputs(const ElementKinematics& kin, const ElementProperties& props,
                   const ElementTerms& terms) {
@@ -203,7 +196,7 @@ ShapeFunctions shape_functions(const double x, const double l) {
 void element_matrices(const ElementKinematics& kin, const ElementProperties& props,
                       const ElementTerms& terms, ElementMatrices& out) {
   check_inputs(kin, props, terms);
-  const Moments& mo = moments();
+  const Moments& mo = kMoments;
   const double l = kin.l;
   const double ld = kin.l_dot;
   const double il = 1.0 / l;
@@ -260,8 +253,8 @@ void step_matrices(const ElementKinematics& kin, const ElementProperties& props,
                    const ElementTerms& terms, const double alpha, const double beta,
                    StepMatrices& out) {
   check_inputs(kin, props, terms);
-  const Moments& mo = moments();
-  const StepMoments& sm = step_moments();
+  const Moments& mo = kMoments;
+  const StepMoments& sm = kStepMoments;
   const double l = kin.l;
   const double il = 1.0 / l;
   const double rA = props.rho_A;

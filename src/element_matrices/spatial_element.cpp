@@ -321,12 +321,7 @@ StepCubics step_cubics() {
   return c;
 }
 
-// Immutable once computed, on the first element's call (none at a start of flexb that assembles
-// no element, NFR-CLI-1).
-const StepCubics& cubics_at_gauss_points() {
-  static const StepCubics kStepCubics = step_cubics();
-  return kStepCubics;
-}
+const StepCubics kStepCubics = step_cubics();  // immutable after start-up
 
 /// The y plane's vectors N, N', N'', B = Ṅ + ḋN', Ṅ|ξ, Ḃ|ξ (as plane_at gives them), at the
 /// four Gauss points (column q each) or, with 4 × 1 inputs, at one point. With P = diag(1, l, 1,
@@ -409,7 +404,7 @@ LoadWeights load_weights(const double W, const double W_rate, const double P, co
 void gauss_moments(const SpatialKinematics& kin, const SpatialProperties& props,
                    const RigidBodyMotion& mo, const SpatialTerms& terms, const bool rotation,
                    const bool loads, SpatialStepMoments& a) {
-  const StepCubics& c = cubics_at_gauss_points();
+  const StepCubics& c = kStepCubics;
   const double l = kin.l;
   const StepVectors<la::Matrix4> v = step_vectors(c.phi, c.phi_x, c.phi_xx, c.gamma, kin);
   const la::Vector4 W = (props.rho_A * l) * c.w;
@@ -447,7 +442,7 @@ void gauss_moments(const SpatialKinematics& kin, const SpatialProperties& props,
 /// The tip mass's point terms at ξ = 1 (weight m̂, rate 0), added to the moments.
 void add_tip_moments(const SpatialKinematics& kin, const RigidBodyMotion& mo, const double m_tip,
                      const bool loads, SpatialStepMoments& a) {
-  const StepCubics& c = cubics_at_gauss_points();
+  const StepCubics& c = kStepCubics;
   const StepVectors<la::Vector4> v =
       step_vectors<la::Vector4>(c.tip_phi, c.tip_phi_x, c.tip_phi_xx, c.tip_gamma, kin);
   const la::Vector4 wn = m_tip * v.N;
