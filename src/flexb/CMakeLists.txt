@@ -73,7 +73,7 @@ target_link_libraries(flexb-mpi PRIVATE flexb-command flexb-sweep-mpi-loader fle
 target_link_options(flexb-mpi PRIVATE $<$<CONFIG:Release>:-static-libstdc++>)
 
 # flexb: every start of every command (NFR-CLI-1). It never loads MPI: `flexb sweep` under a
-# launcher replaces itself by flexb-mpi (execv, mpi_host.cpp), found beside it once installed,
+# launcher replaces itself by flexb-mpi (execv, mpi_hand_off.cpp), found beside it once installed,
 # else in the build tree. In the Release build it is a static PIE: no dynamic loader maps and
 # relocates libc, libm and libgcc_s at its start, and the unwinder finds the frames through
 # PT_GNU_EH_FRAME's sorted table (a plain -static registers the .eh_frame instead, which the
@@ -83,7 +83,7 @@ target_link_options(flexb-mpi PRIVATE $<$<CONFIG:Release>:-static-libstdc++>)
 # LAPACK) calls the POSIX thread functions through weak references, which a static link leaves
 # null unless another object pulls them in (pthread_mutex_destroy crashed at exit, tried): -u
 # forces those of libgfortran that nothing else needs.
-add_executable(flexb mpi_host.cpp)
+add_executable(flexb mpi_hand_off.cpp)
 target_link_libraries(flexb PRIVATE flexb-command flexb-sweep-no-engine flexb_warnings)
 target_compile_definitions(flexb PRIVATE FLEXB_MPI_HOST_FILE_NAME="$<TARGET_FILE_NAME:flexb-mpi>"
                                          FLEXB_MPI_HOST_BUILD_PATH="$<TARGET_FILE:flexb-mpi>")

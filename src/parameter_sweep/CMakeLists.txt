@@ -14,7 +14,7 @@ target_link_libraries(flexb_parameter_sweep PRIVATE Threads::Threads)
 # - flexb-sweep-mpi-loader (plugin.cpp): dlopen() of the plugin below (flexb-mpi, the tests'
 #   drivers, bench_sweep);
 # - flexb-sweep-no-engine (no_engine.cpp): none (the static flexb, NFR-CLI-1: a static program
-#   must not call dlopen; it hands a sweep under a launcher to flexb-mpi, src/flexb/mpi_host.cpp).
+#   must not call dlopen; it hands a sweep under a launcher to flexb-mpi, src/flexb/mpi_hand_off.cpp).
 add_library(flexb-sweep-mpi-loader OBJECT plugin.cpp)
 target_link_libraries(flexb-sweep-mpi-loader PRIVATE flexb_parameter_sweep flexb_warnings PUBLIC ${CMAKE_DL_LIBS})
 add_library(flexb-sweep-no-engine OBJECT no_engine.cpp)
