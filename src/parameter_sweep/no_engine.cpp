@@ -1,7 +1,8 @@
 // The MPI engine's loader of a program that loads none: flexb, linked statically in the optimised
 // build (NFR-CLI-1), where dlopen is not safe (a static program must not use the C library's
 // dynamic loading). It hands a sweep under an MPI launcher to the dynamically linked flexb-mpi
-// (src/flexb/mpi_host.cpp) before run is called; run reaching the loader here is refused.
+// (src/flexb/mpi_hand_off.cpp) before run is called; run reaching the loader here is refused.
+// tidy-units: alone (mpi_engine_paths and load_mpi_engine are defined in plugin.cpp too).
 #include "parameter_sweep/engine.hpp"
 #include "parameter_sweep/parameter_sweep.hpp"
 
